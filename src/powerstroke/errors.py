@@ -1,0 +1,17 @@
+"""Errors that reach users. Each carries one line naming what is wrong and what is allowed."""
+
+
+class PowerstrokeError(Exception):
+    """Base class: a user-facing error whose message is a single line."""
+
+
+class ParameterError(PowerstrokeError, ValueError):
+    """An unknown parameter, a missing or wrong unit, or a value outside its bounds."""
+
+
+class InputError(PowerstrokeError, ValueError):
+    """A bad experimental condition (velocity, pCa, [ATP], sarcomere length) or a bad file."""
+
+
+class NumericalError(PowerstrokeError, ArithmeticError):
+    """The model produced NaN or infinity, or a solver failed. Never returned silently."""

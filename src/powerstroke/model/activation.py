@@ -1,0 +1,43 @@
+"""How filament overlap, calcium and ATP scale the transition rates: Eqs. 4.9, 4.12-4.17.
+
+Sarcomere length in nm (the thesis's X is a quarter of it, see docs/thesis-decoding.md),
+[ATP] in mM, calcium as pCa.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..parameters import ParameterSet
+
+
+def overlap_bridges(sarcomere_length, p: ParameterSet):
+    """Eq. 4.9: Z, the cross-bridges able to take part, from the sarcomere length [nm].
+
+    Z = A01 [1 - A02 (X - A03)^2], X = sarcomere length / 4, with A02_short below the optimum
+    and A02_long above it; clipped at zero where the parabola leaves the overlap range.
+    """
+    X = np.asarray(sarcomere_length, dtype=float) / 4.0
+    A02 = np.where(X <= p.A03, p.A02_short, p.A02_long)
+    return p.A01 * np.maximum(1.0 - A02 * (X - p.A03) ** 2, 0.0)
+
+
+def calcium_factor(pca, p: ParameterSet):
+    """Eq. 4.12: N2 = [Ca]^A21 / ([Ca]^A21 + A22^A21) with A22 read as pCa50 (Eqs. 4.13-4.14).
+
+    Written in pCa to stay finite: N2 = 1 / (1 + 10^(A21 (pCa - A22))).
+    """
+    exponent = np.clip(p.A21 * (np.asarray(pca, dtype=float) - p.A22), -300.0, 300.0)
+    return 1.0 / (1.0 + 10.0**exponent)
+
+
+def atp_rate_factors(atp, p: ParameterSet):
+    """Eqs. 4.16-4.17: f3 = A31 [ATP] + A34 and g3 = [ATP] (A32 [ATP] + A33 - A31), [ATP] in mM."""
+    atp = np.asarray(atp, dtype=float)
+    return p.A31 * atp + p.A34, atp * (p.A32 * atp + p.A33 - p.A31)
+
+
+def atp_factor(atp, p: ParameterSet):
+    """Eq. 4.15: N3 = f3 / (f3 + g3) = (A31 [ATP] + A34) / (A32 [ATP]^2 + A33 [ATP] + A34)."""
+    f3, g3 = atp_rate_factors(atp, p)
+    return f3 / (f3 + g3)

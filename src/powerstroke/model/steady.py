@@ -1,0 +1,167 @@
+"""The steady state of chapter 4 at any velocity, calcium, ATP and sarcomere length.
+
+One call, vectorised over velocity. The steady state is Eq. 4.4, N_s = Z F / (F + G), with
+the thesis's identified rates (Eqs. 4.43-4.46); the same F and G drive the dynamic model of
+chapter 5, so its isovelocity steady states are these. The actomyosin cycle (Eqs. 4.27-4.34)
+supplies the energy rate (Eq. 4.26) and an independent N_s for checking.
+
+Conditions scale the reference rates (saturating calcium, [ATP] = atp_ref, optimal length):
+N_s = Z N_ref(v) N2 N3 / N3_ref (Eq. 4.8), G = G_ref(v) g3 / g3_ref (Eq. 4.2, g2 constant),
+F = G N / (1 - N) (Eqs. 4.4, 4.11). See docs/thesis-decoding.md, "Reference conditions".
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..errors import InputError, NumericalError
+from ..parameters import THESIS, ParameterSet
+from .activation import atp_factor, atp_rate_factors, calcium_factor, overlap_bridges
+from .cycle import steady_cycle
+from .isometric import isometric_constants
+from .mechanics import angular_velocity, mean_extension, peak_torque, tension
+from .rates import reference_rates
+
+# Plausible laboratory ranges, wide enough for any published protocol.
+PCA_RANGE = (0.0, 14.0)
+ATP_RANGE_MM = (0.0, 100.0)
+SARCOMERE_RANGE_UM = (0.5, 5.0)
+
+
+@dataclass(frozen=True)
+class Conditions:
+    """Experimental conditions, in the units physiologists write them."""
+
+    pca: float = 4.5
+    atp_mM: float = 5.0
+    sarcomere_length_um: float = 2.1
+
+    def __post_init__(self):
+        _check_range("pCa", self.pca, PCA_RANGE, "")
+        _check_range("[ATP]", self.atp_mM, ATP_RANGE_MM, " mM")
+        _check_range("sarcomere length", self.sarcomere_length_um, SARCOMERE_RANGE_UM, " um")
+
+
+@dataclass(frozen=True)
+class SteadyState:
+    """Steady-state outputs, one entry per velocity. Internal units (nm, ms, pN)."""
+
+    velocity: np.ndarray  #: v_a [nm/ms = um/s], positive for stretch
+    theta_dot: np.ndarray  #: mean angular velocity of attached heads [rad/ms], Eqs. 4.25/4.42
+    A42: np.ndarray  #: maximum torque [pN nm], Eq. 4.41
+    x_bar: np.ndarray  #: mean extension [nm], Eq. 4.23
+    Z: float  #: bridges in the overlap, Eq. 4.9
+    N_s: np.ndarray  #: strongly attached bridges, Eq. 4.4 with Eqs. 4.43-4.46
+    tension: np.ndarray  #: cross-bridge tension k N_s x_bar [pN], Eq. 3.3
+    tension_external: np.ndarray  #: tension + A46 v_a [pN]
+    F: np.ndarray  #: forward rate [1/ms]
+    G: np.ndarray  #: reverse rate [1/ms]
+    energy_rate: np.ndarray  #: e N_am / T_am + c1 [pN nm/ms], Eq. 4.26
+    energy_rate_fg: np.ndarray  #: e Z F G / (F + G) + c1 [pN nm/ms], Eq. 4.35
+    N_s_cycle: np.ndarray  #: N_am T_am_s / T_am, Eq. 4.34
+    T_am1: np.ndarray  #: [ms], Eq. 4.27
+    T_am_s: np.ndarray  #: [ms], Eqs. 4.28/4.32
+    T_am: np.ndarray  #: [ms], Eqs. 4.29/4.32
+    N_am: np.ndarray  #: Eq. 4.33 (clipped at 0 where it would turn negative)
+    refractory: np.ndarray  #: T_b + T_m1 + T_am2 [ms]
+    extrapolated: np.ndarray  #: True beyond the stretch range the thesis identified (v_a > V_m)
+    params: ParameterSet = field(repr=False)
+    conditions: Conditions = field(default_factory=Conditions)
+
+
+def steady_state(
+    velocity_um_s,
+    *,
+    pca: float = 4.5,
+    atp_mM: float = 5.0,
+    sarcomere_length_um: float = 2.1,
+    params: ParameterSet = THESIS,
+) -> SteadyState:
+    """Steady state at sliding velocities ``velocity_um_s`` (um/s per half-sarcomere, + = stretch).
+
+    Valid from the zero-tension shortening speed (1.05 V_m) upward; stretch faster than V_m
+    extrapolates the thesis's fits and is flagged in ``extrapolated``.
+    """
+    p = params
+    cond = Conditions(pca=pca, atp_mM=atp_mM, sarcomere_length_um=sarcomere_length_um)
+    iso = isometric_constants(p)
+    v = np.atleast_1d(np.asarray(velocity_um_s, dtype=float))  # um/s == nm/ms
+    _check_velocity(v, p)
+
+    theta_dot = angular_velocity(v, p)
+    A42 = peak_torque(v, p)
+    x_bar = mean_extension(theta_dot, A42, p)
+
+    # Reference rates; a fitted polynomial can dip below zero where it is extrapolated.
+    F_ref, G_ref = (np.maximum(r, 0.0) for r in reference_rates(v, p))
+    N_ref = _fraction(F_ref, G_ref)
+
+    N2 = calcium_factor(cond.pca, p)
+    N3 = atp_factor(cond.atp_mM, p)
+    N3_ref = atp_factor(p.atp_ref, p)
+    _, g3 = atp_rate_factors(cond.atp_mM, p)
+    _, g3_ref = atp_rate_factors(p.atp_ref, p)
+    if g3 < 0 or g3_ref <= 0:
+        raise NumericalError("Eq. 4.17 gives a negative g3: A33 must exceed A31 - A32 [ATP]")
+    Z = float(overlap_bridges(cond.sarcomere_length_um * 1e3, p))
+    condition_scale = N2 * N3 / N3_ref  # Eq. 4.8 relative to the reference conditions
+    N = N_ref * condition_scale
+    if np.any(N >= 1.0):
+        raise NumericalError(
+            "these conditions ask for more strongly bound bridges than the overlap holds (N >= 1)"
+        )
+    G = G_ref * g3 / g3_ref
+    F = G * N / (1.0 - N)
+    N_s = Z * N
+
+    cycle = steady_cycle(v, theta_dot, A42, p)
+    N_am = np.maximum(cycle.N_am, 0.0)
+    bridges_scale = Z / p.A01 * condition_scale
+    atp_per_ms = N_am / cycle.T_am * bridges_scale * g3 / g3_ref
+    F_tension = tension(N_s, x_bar, p)
+
+    result = SteadyState(
+        velocity=v, theta_dot=theta_dot, A42=A42, x_bar=x_bar, Z=Z, N_s=N_s,
+        tension=F_tension, tension_external=F_tension + p.A46 * v, F=F, G=G,
+        energy_rate=p.e * atp_per_ms + iso.c1,
+        energy_rate_fg=p.e * N_s * G + iso.c1,
+        N_s_cycle=N_am * cycle.T_am_s / cycle.T_am * bridges_scale,
+        T_am1=cycle.T_am1, T_am_s=cycle.T_am_s, T_am=cycle.T_am, N_am=N_am * bridges_scale,
+        refractory=cycle.refractory, extrapolated=v > p.V_m, params=p, conditions=cond,
+    )
+    _check_finite(result)
+    return result
+
+
+def _fraction(F, G):
+    total = F + G
+    return np.divide(F, total, out=np.zeros_like(total), where=total > 0)
+
+
+def _check_velocity(v, p: ParameterSet):
+    if not np.all(np.isfinite(v)):
+        raise InputError("velocity must be finite")
+    v_min = -p.zero_tension_speed * p.V_m
+    if np.any(v < v_min * (1 + 1e-12)):
+        raise InputError(
+            f"velocity {v.min():g} um/s is faster shortening than the zero-tension speed "
+            f"{v_min:g} um/s ({p.zero_tension_speed:g} V_m); no steady state exists there"
+        )
+
+
+def _check_range(name, value, bounds, unit):
+    lo, hi = bounds
+    if not isinstance(value, (int, float)) or isinstance(value, bool) or not math.isfinite(value):
+        raise InputError(f"{name} must be a finite number, got {value!r}")
+    if not lo <= value <= hi:
+        raise InputError(f"{name} = {value:g}{unit} is outside the allowed range [{lo:g}, {hi:g}]{unit}")
+
+
+def _check_finite(result: SteadyState):
+    for name in ("x_bar", "N_s", "tension", "F", "G", "energy_rate", "N_s_cycle", "T_am"):
+        values = getattr(result, name)
+        if not np.all(np.isfinite(values)):
+            raise NumericalError(f"steady state produced a non-finite {name}; please report this with the inputs")

@@ -1,0 +1,7 @@
+"""Parameter sets: immutable, each value with its unit, source and bounds."""
+
+from ._spec import Parameter, ParameterSet
+from .overrides import load_parameter_file
+from .thesis import SPECS, THESIS, thesis_parameters
+
+__all__ = ["Parameter", "ParameterSet", "SPECS", "THESIS", "thesis_parameters", "load_parameter_file"]

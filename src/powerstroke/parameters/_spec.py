@@ -1,0 +1,123 @@
+"""Parameter specifications and the immutable parameter set built from them."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
+from types import MappingProxyType
+
+from ..errors import ParameterError
+from ..units import to_internal
+
+
+@dataclass(frozen=True)
+class Parameter:
+    """One thesis constant.
+
+    ``printed`` is the value and unit as the OCR prints them; ``reading`` is the quantity
+    powerstroke takes it to mean (they differ where the printed unit is wrong, see
+    docs/thesis-decoding.md). ``unit`` is the internal unit the value is stored in.
+    """
+
+    name: str
+    reading: str
+    unit: str
+    source: str
+    bounds: tuple[float, float]
+    description: str
+    printed: str = ""
+
+    @property
+    def value(self) -> float:
+        return to_internal(self.reading, self.unit, self.name)
+
+    def check(self, value: float) -> float:
+        lo, hi = self.bounds
+        if not math.isfinite(value) or not (lo <= value <= hi):
+            unit = f" {self.unit}" if self.unit else ""
+            raise ParameterError(
+                f"{self.name} = {value:g}{unit} is outside its bounds [{lo:g}, {hi:g}]{unit} ({self.description})"
+            )
+        return value
+
+
+class ParameterSet:
+    """An immutable set of parameter values in internal units, with their specifications.
+
+    Read a value as an attribute (``p.V_m``); make a variant with ``replace`` (internal
+    units, already converted) or ``with_quantities`` (user text with units). Nothing mutates.
+    """
+
+    __slots__ = ("_specs", "_values", "name")
+
+    def __init__(self, specs: Iterable[Parameter], values: Mapping[str, float] | None = None, name: str = ""):
+        specs = {s.name: s for s in specs}
+        values = dict(values) if values is not None else {n: s.value for n, s in specs.items()}
+        missing = specs.keys() - values.keys()
+        if missing:
+            raise ParameterError(f"parameter set lacks {', '.join(sorted(missing))}")
+        for key, value in values.items():
+            if key not in specs:
+                raise ParameterError(_unknown(key, specs))
+            specs[key].check(float(value))
+        object.__setattr__(self, "_specs", MappingProxyType(specs))
+        object.__setattr__(self, "_values", MappingProxyType({k: float(values[k]) for k in specs}))
+        object.__setattr__(self, "name", name)
+
+    def __getattr__(self, key: str) -> float:
+        try:
+            return self._values[key]
+        except KeyError:
+            raise AttributeError(key) from None
+
+    def __setattr__(self, key, value):
+        raise AttributeError("ParameterSet is immutable; use replace() to make a variant")
+
+    def __eq__(self, other):
+        return isinstance(other, ParameterSet) and self._values == other._values
+
+    def __hash__(self):
+        return hash(tuple(self._values.items()))
+
+    def __repr__(self):
+        return f"ParameterSet({self.name or 'custom'}, {len(self._values)} parameters)"
+
+    @property
+    def specs(self) -> Mapping[str, Parameter]:
+        return self._specs
+
+    def values(self) -> Mapping[str, float]:
+        return self._values
+
+    def replace(self, name: str | None = None, **values: float) -> "ParameterSet":
+        """A variant with some values replaced (internal units). Bounds are enforced."""
+        for key in values:
+            if key not in self._specs:
+                raise ParameterError(_unknown(key, self._specs))
+        merged = {**self._values, **{k: float(v) for k, v in values.items()}}
+        return ParameterSet(self._specs.values(), merged, name if name is not None else self.name + "*")
+
+    def with_quantities(self, quantities: Mapping[str, str | float], origin: str = "") -> "ParameterSet":
+        """A variant from user-written quantities, e.g. ``{"V_m": "2.1 um/s"}``.
+
+        Every error names the parameter (and ``origin``, e.g. a file) in one line.
+        """
+        converted = {}
+        prefix = f"{origin}: " if origin else ""
+        for key, text in quantities.items():
+            if key not in self._specs:
+                raise ParameterError(prefix + _unknown(key, self._specs))
+            try:
+                converted[key] = self._specs[key].check(to_internal(text, self._specs[key].unit, key))
+            except ParameterError as err:
+                raise ParameterError(prefix + str(err)) from None
+        return self.replace(**converted)
+
+
+def _unknown(key: str, specs: Mapping[str, Parameter]) -> str:
+    import difflib
+
+    close = difflib.get_close_matches(key, specs.keys(), n=3)
+    hint = f"; did you mean {', '.join(close)}?" if close else "; run 'powerstroke params' for the list"
+    return f"unknown parameter {key!r}{hint}"

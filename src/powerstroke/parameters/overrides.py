@@ -1,0 +1,53 @@
+"""Parameter overrides from TOML files and ``NAME=QUANTITY`` strings (the CLI's ``--set``)."""
+
+from __future__ import annotations
+
+import tomllib
+from pathlib import Path
+
+from ..errors import ParameterError
+from ._spec import ParameterSet
+
+
+def load_parameter_file(path: str | Path, base: ParameterSet) -> ParameterSet:
+    """Apply a TOML file of overrides to ``base``.
+
+    The file holds ``NAME = "VALUE UNIT"`` pairs at top level or under ``[parameters]``::
+
+        [parameters]
+        V_m = "2.1 um/s"
+        c_r0 = 0.6
+    """
+    path = Path(path)
+    try:
+        data = tomllib.loads(path.read_text())
+    except FileNotFoundError:
+        raise ParameterError(f"{path}: no such parameter file") from None
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as err:
+        raise ParameterError(f"{path}: not valid TOML ({err})") from None
+    table = data.get("parameters", data) if isinstance(data.get("parameters"), dict) else data
+    extra = [k for k in data if k != "parameters" and table is not data]
+    if extra:
+        raise ParameterError(f"{path}: unknown top-level key {extra[0]!r}; allowed: [parameters]")
+    for key, value in table.items():
+        if isinstance(value, dict):
+            raise ParameterError(f"{path}: {key}: expected a quantity such as \"2.1 um/s\", got a table")
+    return base.with_quantities(table, origin=str(path))
+
+
+def parse_assignments(assignments: list[str], base: ParameterSet) -> ParameterSet:
+    """Apply ``["V_m=2.1 um/s", "c_r0=0.6"]`` to ``base``."""
+    quantities = {}
+    for item in assignments:
+        name, sep, value = item.partition("=")
+        if not sep or not name.strip() or not value.strip():
+            raise ParameterError(f"--set {item!r}: expected NAME=VALUE with a unit, e.g. --set \"V_m=2.1 um/s\"")
+        quantities[name.strip()] = _number_or_text(value.strip())
+    return base.with_quantities(quantities, origin="--set")
+
+
+def _number_or_text(text: str):
+    try:
+        return float(text)
+    except ValueError:
+        return text

@@ -1,0 +1,87 @@
+"""The thesis parameter set: frog skeletal muscle near 0 C, one half-sarcomere, one thick filament.
+
+Every constant that chapter 4 uses, as printed and as read (see docs/thesis-decoding.md for
+each reading that differs from the print). Derived isometric constants (A41, A42_0, A43, A44,
+A62, T_am_w, N_s0, ...) are not stored: they are computed from these by
+``powerstroke.model.isometric.isometric_constants`` so that a variant stays consistent.
+
+Internal units: nm, ms, pN, rad; concentrations in mM; F and G in 1/ms.
+"""
+
+from __future__ import annotations
+
+import math
+
+from ._spec import Parameter, ParameterSet
+
+INF = math.inf
+P = Parameter
+
+SPECS: tuple[Parameter, ...] = (
+    # --- cross-bridge geometry and mechanics (chapter 3, section 4.5) ---
+    P("l", "19 nm", "nm", "Sec. 3.2.1, 4.5.2 (Offer & Elliott 1978)", (1, 100), "length of a cross-bridge head"),
+    P("cos_mean", "0.9", "", "Sec. 4.5.1", (0.5, 1.0), "mean cos(theta) of attached heads (rectangular distribution)"),
+    P("k", "0.715e-3 N/m", "pN/nm", "Sec. 4.5.2", (1e-3, 100), "stiffness of a cross-bridge elastic element"),
+    P("theta_e", "0.7854 rad", "rad", "Sec. 3.1.1, 4.5.2", (0.1, 1.57), "end of the working stroke (45 deg)"),
+    P("theta_r", "0 rad", "rad", "Sec. 3.1.1", (0.0, 1.0), "start of the working stroke (0 deg)"),
+    P("theta_s0", "0.3927 rad", "rad", "Sec. 4.5.1", (0.01, 1.57), "mean effective working stroke, isometric"),
+    # --- muscle-level facts the thesis adopts (section 4.5.2) ---
+    P("V_m", "2.1 um/s", "nm/ms", "Sec. 4.5.2 (Edman 1979)", (0.01, 100), "maximum shortening velocity per half-sarcomere"),
+    P("T0", "449.7 pN", "pN", "Sec. 4.5.2 (22.5 N/cm^2, 500 thick filaments/um^2)", (1, 1e5), "isometric tension per thick filament"),
+    P("e", "64.2e-21 N*m", "pN*nm", "Sec. 4.5.2 (Woledge et al. 1985)", (1, 1000), "free energy of one ATP"),
+    P("zero_tension_speed", "1.05", "", "Sec. 4.5.2", (1.0, 2.0), "shortening speed, in V_m, at which cross-bridge tension is zero"),
+    P("T_am0", "185 ms", "ms", "Sec. 4.5.2 (1/ATPase rate, Squire 1986)", (1, 1e4), "isometric actomyosin cycle period"),
+    P("E0_ratio", "0.0625", "", "Sec. 4.5.2 (Hill 1964)", (1e-4, 1.0), "isometric energy rate E0 / (T0 V_m)"),
+    P("activation_fraction", "0.4", "", "Sec. 4.5.2 (c1 = 0.2806 of 0.7015 umol/s/g)", (0.0, 0.99), "share of E0 that is activation heat c1"),
+    P("A46", "0.67e-6 N*s/m", "pN*ms/nm", "Sec. 4.5.2", (0.0, 1e3), "viscous coefficient per thick filament"),
+    # --- force-length, Eq. 4.9 (X is a quarter of the sarcomere length, see decoding record) ---
+    P("A01", "300", "", "Eq. 4.9, Sec. 4.5.1", (1, 1e4), "cross-bridges participating at optimal length (per half thick filament)"),
+    P("A02_short", "2.068e9 cm^-2", "nm^-2", "Eq. 4.9, Sec. 4.5.1", (0, INF), "curvature of Z/A01 below the optimum", "2.068e9 cm^-2"),
+    P("A02_long", "7.12e8 cm^-2", "nm^-2", "Eq. 4.9, Sec. 4.5.1", (0, INF), "curvature of Z/A01 above the optimum", "7.12e8 cm^-2"),
+    P("A03", "0.525 um", "nm", "Eq. 4.9, Sec. 4.5.1", (1, 1e4), "optimal X (a quarter of the 2.1 um optimal sarcomere length)"),
+    # --- force-pCa, Eqs. 4.12-4.14 ---
+    P("A21", "4", "", "Eq. 4.12, Sec. 4.5.1 (Julian & Moss 1980)", (0.1, 20), "Hill coefficient of N2"),
+    P("A22", "6.29", "", "Eq. 4.12, Sec. 4.5.1", (3, 10), "pCa at half-maximal N2"),
+    # --- force-[ATP], Eqs. 4.15-4.17, [ATP] in mM ---
+    P("A31", "4.52 1/mM", "1/mM", "Eq. 4.15, Sec. 4.5.1 (Cooke & Bialek 1979)", (0, INF), "N3 numerator slope", "4.52 s*Mol^-1"),
+    P("A32", "0.16 1/mM^2", "1/mM^2", "Eq. 4.15, Sec. 4.5.1", (0, INF), "N3 quadratic term", "0.16 s^-1*Mol^-2"),
+    P("A33", "7.28 1/mM", "1/mM", "Eq. 4.15, Sec. 4.5.1", (0, INF), "N3 denominator slope", "7.28 s*Mol^-1"),
+    P("A34", "1", "", "Eq. 4.15, Sec. 4.5.1", (1e-9, INF), "N3 constant term", "1 s^-1"),
+    P("atp_ref", "5 mM", "mM", "Sec. 4.2.4, 4.5.1 ('5 mMol, the physiological concentration')", (1e-6, 100), "[ATP] at which the cycle (and F, G) were identified"),
+    # --- power balance and head rotation, Eqs. 4.18-4.25, 4.36-4.41 ---
+    P("c_r0", "0.6", "", "Eq. 4.36, Sec. 4.5.2 (fitted)", (0.01, 1.0), "share of the ATP energy used for tension, isometric"),
+    P("A45", "0.171 s/um", "ms/nm", "Eq. 4.39, Sec. 4.5.2 (fitted)", (-10, 10), "slope of the effective working stroke with v_a (rad per nm/ms)", "0.171 s/um"),
+    P("A63", "10e6 s/m", "ms/nm", "Eq. 4.41, Sec. 4.5.3 (fitted)", (0, 1e3), "numerator slope of A42 during stretch"),
+    P("A64", "6.5e6 s/m", "ms/nm", "Eq. 4.41, Sec. 4.5.3 (fitted)", (0, 1e3), "denominator slope of A42 during stretch"),
+    P("A65", "-0.001 rad/nm", "rad/nm", "Eq. 4.42, Sec. 4.5.3", (-10, 0), "slope of theta_dot beyond the critical stretch rate", "-0.001 nm^-1"),
+    P("A66", "0.033 um/s", "nm/ms", "Eq. 4.42, Sec. 4.5.3", (0, 10), "critical stretch rate where the regime switches to Eq. 4.42"),
+    P("theta_d", "45 rad/s", "rad/ms", "Eq. 4.32, Sec. 4.5.3", (1e-4, 10), "angular velocity of forcibly detached heads"),
+    P("delta_d", "13.4 nm", "nm", "Eq. 4.32 (not printed; identified, see decoding record)", (0.1, 100), "distance between actin sites a detached head can reach"),
+    # --- actomyosin cycle, Eqs. 4.27-4.33 ---
+    P("A51", "9.99 ms", "ms", "Eq. 4.27, Sec. 4.5.2 (fitted)", (0, 1e3), "velocity-sensitive part of T_am1"),
+    P("A52", "7.39 s/um", "ms/nm", "Eq. 4.27, Sec. 4.5.2 (fitted)", (0, 1e3), "decay of T_am1 with |v_a| (read as exp(-A52 |v_a|))", "7.39 um/s"),
+    P("A53", "6.08 ms", "ms", "Eq. 4.27, Sec. 4.5.2 (fitted)", (0, 1e3), "minimum T_am1 (time to complete attachment)"),
+    P("P_ha", "2.94e-6 pN*m/s", "pN*nm/ms", "Eq. 3.9, 4.29, Sec. 4.5.2 (fitted; printed P_wh)", (1e-6, 1e3), "heat conversion rate after the strong state"),
+    P("A61", "4.25e3 s^2/m", "ms^2/nm", "Eq. 4.33, Sec. 4.5.2 (fitted)", (0, 1e3), "reduction of N_am with |v_a|"),
+    # --- explicit transition rates, Eqs. 4.43-4.46 (printed micro-units read as SI) ---
+    P("A10", "-17.77 1/um", "1/nm", "Eq. 4.43, Sec. 4.5.4", (-INF, INF), "F numerator, linear"),
+    P("A11", "-6.3e12 s/m^2", "ms/nm^2", "Eq. 4.43, Sec. 4.5.4", (-INF, INF), "F numerator, quadratic"),
+    P("A12", "0.396", "", "Eq. 4.43, Sec. 4.5.4", (1e-6, INF), "F denominator constant (F(0) = A17/A12)"),
+    P("A13", "-1.042e6 s/m", "ms/nm", "Eq. 4.43, Sec. 4.5.4", (-INF, INF), "F denominator slope"),
+    P("A14", "-20.857 1/um", "1/nm", "Eq. 4.44, Sec. 4.5.4", (-INF, INF), "G numerator slope"),
+    P("A15", "0.143", "", "Eq. 4.44, Sec. 4.5.4", (1e-6, INF), "G denominator constant (G(0) = A17/A15)"),
+    P("A16", "6.2e4 s/m", "ms/nm", "Eq. 4.44, Sec. 4.5.4", (-INF, INF), "G denominator slope"),
+    P("A17", "1 1/s", "1/ms", "Eq. 4.43-4.44, Sec. 4.5.4", (1e-9, INF), "rate scale of F and G"),
+    P("A71", "39.18 1/um", "1/nm", "Eq. 4.45, Sec. 4.5.4", (-INF, INF), "F during fast stretch, linear"),
+    P("A72", "-7.66e12 s/m^2", "ms/nm^2", "Eq. 4.45, Sec. 4.5.4", (-INF, INF), "F during fast stretch, quadratic"),
+    P("A73", "5.79e18 s^2/m^3", "ms^2/nm^3", "Eq. 4.45, Sec. 4.5.4", (-INF, INF), "F during fast stretch, cubic"),
+    P("A74", "-1.85e24 s^3/m^4", "ms^3/nm^4", "Eq. 4.45, Sec. 4.5.4", (-INF, INF), "F during fast stretch, quartic"),
+    P("A75", "73.16 1/um", "1/nm", "Eq. 4.46, Sec. 4.5.4", (-INF, INF), "G during fast stretch"),
+)
+
+THESIS = ParameterSet(SPECS, name="thesis (frog, ~0 C)")
+
+
+def thesis_parameters() -> ParameterSet:
+    """The thesis's parameter set (immutable; use ``.replace`` or ``.with_quantities`` for variants)."""
+    return THESIS
