@@ -56,7 +56,7 @@ SPECS: tuple[Parameter, ...] = (
     P("A65", "-0.001 rad/nm", "rad/nm", "Eq. 4.42, Sec. 4.5.3", (-10, 0), "slope of theta_dot beyond the critical stretch rate", "-0.001 nm^-1"),
     P("A66", "0.033 um/s", "nm/ms", "Eq. 4.42, Sec. 4.5.3", (0, 10), "critical stretch rate where the regime switches to Eq. 4.42"),
     P("theta_d", "45 rad/s", "rad/ms", "Eq. 4.32, Sec. 4.5.3", (1e-4, 10), "angular velocity of forcibly detached heads"),
-    P("delta_d", "13.4 nm", "nm", "Eq. 4.32 (not printed; identified, see decoding record)", (0.1, 100), "distance between actin sites a detached head can reach"),
+    P("delta_d", "4.37 nm", "nm", "Eq. 4.32 (not printed; identified by fitting.identify_delta_d: E(0.8 V_m) = E0)", (0.1, 100), "distance between actin sites a detached head can reach"),
     # --- actomyosin cycle, Eqs. 4.27-4.33 ---
     P("A51", "9.99 ms", "ms", "Eq. 4.27, Sec. 4.5.2 (fitted)", (0, 1e3), "velocity-sensitive part of T_am1"),
     P("A52", "7.39 s/um", "ms/nm", "Eq. 4.27, Sec. 4.5.2 (fitted)", (0, 1e3), "decay of T_am1 with |v_a| (read as exp(-A52 |v_a|))", "7.39 um/s"),

@@ -1,0 +1,137 @@
+"""The command line: a thin layer over the library. Every user error is one line, exit code 2."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from .errors import InputError, PowerstrokeError
+from .parameters import THESIS, ParameterSet, load_parameter_file
+from .parameters.overrides import parse_assignments
+from .units import to_internal
+
+# In V_m: shortening to the zero-tension speed, then dense slow stretch around A66 (0.0157 V_m).
+DEFAULT_SWEEP = np.unique(np.concatenate([
+    np.linspace(-1.05, 0.0, 22), [0.005, 0.01, 0.015, 0.02, 0.03, 0.05, 0.075], np.linspace(0.1, 1.0, 10),
+]))
+SHOWN = ["velocity [um/s]", "tension [T0]", "N_s", "x_bar [nm]", "energy_rate [E0]", "F [1/s]", "G [1/s]", "T_am [ms]"]
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):  # one line, no usage dump
+        raise InputError(message)
+
+
+def _velocity(text: str) -> float:
+    try:
+        return float(text)
+    except ValueError:
+        return to_internal(text, "nm/ms", "--velocity")  # "2.1 um/s" and the like
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="powerstroke", description="Cross-bridge model of skeletal muscle (thesis chapters 4-5).")
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+
+    steady = sub.add_parser("steady", help="steady-state relations of chapter 4 (table, CSV, figure)")
+    steady.add_argument("--velocity", nargs="+", type=_velocity, metavar="V",
+                        help="sliding velocities in um/s per half-sarcomere, positive for stretch "
+                        "(default: 39 values from -1.05 V_m to V_m, dense near slow stretch)")
+    steady.add_argument("--pca", type=float, default=4.5, help="pCa (default 4.5, saturating)")
+    steady.add_argument("--atp", type=float, default=None, metavar="MM", help="[ATP] in mM (default: atp_ref, 5 mM)")
+    steady.add_argument("--sarcomere-length", type=float, default=2.1, metavar="UM", help="sarcomere length in um (default 2.1)")
+    steady.add_argument("--csv", type=Path, metavar="FILE", help="write the table to FILE")
+    steady.add_argument("--plot", type=Path, metavar="FILE.png", help="write the force-velocity figure")
+    steady.add_argument("--out", type=Path, metavar="DIR", help="write steady_state.csv and force_velocity.png into DIR")
+    _add_parameter_options(steady)
+
+    params = sub.add_parser("params", help="list the parameter set with units, sources and bounds")
+    _add_parameter_options(params)
+    return parser
+
+
+def _add_parameter_options(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--params", type=Path, metavar="FILE.toml", help="TOML file of parameter overrides")
+    p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                   help='override one parameter, with its unit, e.g. --set "V_m=2.1 um/s"')
+
+
+def _parameters(args) -> ParameterSet:
+    p = THESIS
+    if args.params is not None:
+        p = load_parameter_file(args.params, p)
+    if args.set:
+        p = parse_assignments(args.set, p)
+    return p
+
+
+def _run_steady(args) -> int:
+    from .analysis.table import format_table, steady_table, write_csv
+    from .model.steady import steady_state
+
+    p = _parameters(args)
+    velocities = np.array(args.velocity) if args.velocity else DEFAULT_SWEEP * p.V_m
+    atp = p.atp_ref if args.atp is None else args.atp
+    for path in (args.csv, args.plot):
+        if path is not None and path.exists() and path.is_dir():
+            raise InputError(f"{path} is a directory; give a file name")
+    if args.plot is not None and args.plot.suffix.lower() not in (".png", ".svg", ".pdf"):
+        raise InputError(f"--plot {args.plot}: the figure must end in .png, .svg or .pdf")
+    # Compute everything before writing anything, so a failure leaves no partial output.
+    s = steady_state(velocities, pca=args.pca, atp_mM=atp, sarcomere_length_um=args.sarcomere_length, params=p)
+    columns, rows = steady_table(s)
+    targets = []
+    if args.out is not None:
+        if args.out.exists() and not args.out.is_dir():
+            raise InputError(f"--out {args.out} exists and is not a directory")
+        args.out.mkdir(parents=True, exist_ok=True)
+        targets = [args.out / "steady_state.csv", args.out / "force_velocity.png"]
+    csv_paths = [x for x in (args.csv, targets[0] if targets else None) if x is not None]
+    plot_paths = [x for x in (args.plot, targets[1] if targets else None) if x is not None]
+    for path in csv_paths:
+        write_csv(path, columns, rows)
+        print(f"wrote {path}")
+    if plot_paths:
+        from .figures.steady import plot_force_velocity
+
+        for path in plot_paths:
+            plot_force_velocity(s, path)
+            print(f"wrote {path}")
+    if not csv_paths and not plot_paths:
+        print(format_table(columns, rows, SHOWN))
+    if s.extrapolated.any():
+        print(f"note: stretch faster than V_m = {p.V_m:g} um/s extrapolates the thesis's fits (column 'extrapolated')",
+              file=sys.stderr)
+    return 0
+
+
+def _run_params(args) -> int:
+    from .model.isometric import isometric_constants
+
+    p = _parameters(args)
+    print(f"{'name':<20} {'value':>12}  {'unit':<10} source")
+    for name, spec in p.specs.items():
+        print(f"{name:<20} {getattr(p, name):>12.6g}  {spec.unit:<10} {spec.source}")
+    print("\nderived (Sec. 4.5):")
+    for name, value in vars(isometric_constants(p)).items():
+        print(f"{name:<20} {value:>12.6g}")
+    return 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    try:
+        args = build_parser().parse_args(argv)
+        return {"steady": _run_steady, "params": _run_params}[args.command](args)
+    except PowerstrokeError as err:
+        print(f"powerstroke: error: {err}", file=sys.stderr)
+        return 2
+    except OSError as err:
+        print(f"powerstroke: error: {err.strerror or err}: {err.filename}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

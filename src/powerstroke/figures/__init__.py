@@ -1,0 +1,1 @@
+"""Figures drawn from model outputs (matplotlib, imported only when a picture is asked for)."""
