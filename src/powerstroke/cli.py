@@ -29,7 +29,11 @@ def _velocity(text: str) -> float:
     try:
         return float(text)
     except ValueError:
+        pass
+    try:
         return to_internal(text, "nm/ms", "--velocity")  # "2.1 um/s" and the like
+    except PowerstrokeError as err:
+        raise argparse.ArgumentTypeError(str(err)) from None
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -61,7 +61,7 @@ def to_internal(text: str | float | int, unit: str, name: str) -> float:
         quantity = ureg.Quantity(float(quantity), "")
     if quantity.dimensionless and not dimensionless:
         raise ParameterError(
-            f"{name}: {text!r} has no unit; expected a quantity convertible to {unit}"
+            f"{name}: {text!r} has no unit; a unit is required (for example \"{text} {unit}\")"
         )
     try:
         return float(quantity.to(unit or "").magnitude)

@@ -130,7 +130,7 @@ def steady_state(
         energy_rate_fg=p.e * N_s * G + iso.c1,
         N_s_cycle=N_am * cycle.T_am_s / cycle.T_am * bridges_scale,
         T_am1=cycle.T_am1, T_am_s=cycle.T_am_s, T_am=cycle.T_am, N_am=N_am * bridges_scale,
-        refractory=cycle.refractory, extrapolated=v > p.V_m, params=p, conditions=cond,
+        refractory=cycle.refractory, extrapolated=v > p.V_m * (1 + 1e-9), params=p, conditions=cond,
     )
     _check_finite(result)
     return result

@@ -1,0 +1,73 @@
+"""Equation-level checks of the steady-state model (key points, invariants, regressions)."""
+
+import numpy as np
+import pytest
+
+from powerstroke import THESIS, InputError, isometric_constants, steady_state
+from powerstroke.fitting import identify_delta_d
+from powerstroke.model.activation import atp_factor, calcium_factor, overlap_bridges
+from powerstroke.model.rates import reference_rates
+
+
+def test_explicit_rates_at_zero_velocity_are_one_over_A12_and_A15():
+    F, G = reference_rates(np.array([0.0]), THESIS)
+    assert F[0] * 1e3 == pytest.approx(1 / 0.396, rel=1e-12)  # 2.525 /s
+    assert G[0] * 1e3 == pytest.approx(1 / 0.143, rel=1e-12)  # 6.99 /s = 1/T_am_s0
+
+
+def test_G_fit_during_fast_stretch_is_the_inverse_attachment_time():
+    """A75 = (1 + l cos A65 / 1)/h_m: the printed 73.16 per um is 1/t_a of Eq. 4.32 (decoding evidence)."""
+    iso = isometric_constants(THESIS)
+    A75_from_t_a = (1 + iso.l_cos * THESIS.A65) / iso.h_m
+    assert THESIS.A75 == pytest.approx(A75_from_t_a, rel=0.002)
+
+
+def test_calcium_and_atp_factors_key_points():
+    assert calcium_factor(6.29, THESIS) == pytest.approx(0.5, abs=1e-12)
+    assert atp_factor(0.0, THESIS) == pytest.approx(1.0)
+    assert atp_factor(5.0, THESIS) == pytest.approx(23.6 / 41.4, rel=1e-9)  # Eq. 4.15 by hand
+
+
+def test_overlap_is_zero_outside_and_A01_at_optimum():
+    assert overlap_bridges(2100.0, THESIS) == pytest.approx(300.0)
+    assert overlap_bridges(1000.0, THESIS) == 0.0 and overlap_bridges(4000.0, THESIS) == 0.0
+
+
+def test_N_s_stays_within_zero_and_Z():
+    v = np.linspace(-1.05, 2.0, 300) * THESIS.V_m
+    for kw in ({}, {"atp_mM": 0.0}, {"pca": 9.0}, {"sarcomere_length_um": 1.5}):
+        s = steady_state(v, **kw)
+        assert np.all(s.N_s >= 0) and np.all(s.N_s <= s.Z + 1e-12), kw
+
+
+def test_delta_d_is_the_identified_value():
+    """The stored Delta-d is the one identified from Sec. 4.5.3 (to its printed 3 digits)."""
+    assert THESIS.delta_d == pytest.approx(identify_delta_d(THESIS), rel=2e-3)
+
+
+def test_energy_rate_matches_eq_4_35_in_shortening():
+    """Eq. 4.26 (cycle) and Eq. 4.35 (e N_s G) are the same rate where G = 1/T_am_s (Sec. 4.4)."""
+    s = steady_state(np.linspace(-0.4, -0.01, 40) * THESIS.V_m)
+    assert np.allclose(s.energy_rate, s.energy_rate_fg, rtol=0.05)
+
+
+def test_viscous_term_is_below_one_percent_of_T0_at_V_m():
+    s = steady_state([-THESIS.V_m])
+    assert abs(s.tension_external[0] - s.tension[0]) / THESIS.T0 < 0.01  # Sec. 4.5.2
+
+
+def test_stretch_beyond_V_m_is_flagged_extrapolated():
+    s = steady_state([0.5, 2.1, 2.2])
+    assert s.extrapolated.tolist() == [False, False, True]
+
+
+@pytest.mark.parametrize(
+    "kwargs, fragment",
+    [({"velocity_um_s": [-3.0]}, "zero-tension speed"), ({"velocity_um_s": [np.nan]}, "finite"),
+     ({"velocity_um_s": [0], "pca": 20}, "pCa = 20"), ({"velocity_um_s": [0], "atp_mM": -1}, "[ATP] = -1 mM"),
+     ({"velocity_um_s": [0], "sarcomere_length_um": 9}, "sarcomere length = 9 um")],
+)
+def test_bad_conditions_are_refused(kwargs, fragment):
+    with pytest.raises(InputError) as err:
+        steady_state(**kwargs)
+    assert fragment in str(err.value)

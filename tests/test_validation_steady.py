@@ -1,0 +1,27 @@
+"""Chapter 4 against the thesis and the data: the checks of powerstroke.validation, one test each.
+
+Tolerances and their reasons live with the checks (src/powerstroke/validation/checks.py), so
+that the reproduction report and this suite cannot disagree.
+"""
+
+import pytest
+
+from powerstroke.validation import STEADY_CHECKS, run_checks
+
+
+@pytest.mark.parametrize("check", STEADY_CHECKS, ids=[c.name for c in STEADY_CHECKS])
+def test_steady_check(check):
+    (result,) = run_checks(checks=[check])
+    assert result.passed, (
+        f"{check.name}: powerstroke {result.value:.5g}, expected {check.kind} {check.expected:g} "
+        f"(tol {check.tolerance:g}); {check.reason}"
+    )
+
+
+def test_checks_can_fail():
+    """A check is not a tautology: a deliberately wrong expectation fails."""
+    from dataclasses import replace
+
+    wrong = replace(STEADY_CHECKS[0], expected=STEADY_CHECKS[0].expected * 1.5)
+    (result,) = run_checks(checks=[wrong])
+    assert not result.passed
