@@ -15,6 +15,7 @@ import numpy as np
 from scipy.optimize import brentq
 
 from ..analysis.hill import hill_energy_rate, hill_tension
+from ..data import load_reference
 from ..model.isometric import isometric_constants
 from ..model.steady import steady_state
 from ..parameters import THESIS, ParameterSet
@@ -204,9 +205,12 @@ STEADY_CHECKS: tuple[Check, ...] = (
     # --- calcium, ATP, length ---
     Check("pCa of half-maximal force", 6.29, _pca50, 0.01, "abs", "thesis Sec. 4.5.1 (Julian & Moss 1980)",
           "Eq. 4.12 with A22 = 6.29; 0.01 pCa is the root-finder's and saturation's slack"),
-    Check("force at 1 mM ATP / force at 50 uM", 0.75, _atp_ratio(1.0), 0.06, "abs", "Cooke & Bialek 1979", "issue bound 0.06"),
-    Check("force at 5 mM ATP / force at 50 uM", 0.64, _atp_ratio(5.0), 0.06, "abs", "Cooke & Bialek 1979", "issue bound 0.06"),
-    Check("force at 10 mM ATP / force at 50 uM", 0.61, _atp_ratio(10.0), 0.06, "abs", "Cooke & Bialek 1979", "issue bound 0.06"),
+    *(
+        Check(f"force at {float(row['atp_mM']):g} mM ATP / force at 50 uM", float(row["relative_tension"]),
+              _atp_ratio(float(row["atp_mM"])), 0.06, "abs", "Cooke & Bialek 1979 (data/cooke_bialek1979_points.csv)",
+              "the quoted percentages are read off a figure; 0.06 is the issue's bound")
+        for row in load_reference("cooke_bialek1979_points.csv") if float(row["atp_mM"]) >= 1.0
+    ),
     Check("force at 1.27 um sarcomere length [T0]", 0.0, _length_tension(1.27), 0.12, "abs", "Gordon et al. 1966",
           "the printed A02 puts the ascending zero at 1.22 um, so 0.11 T0 remains at 1.27 um (decoding record)"),
     Check("force at 3.65 um sarcomere length [T0]", 0.0, _length_tension(3.65), 0.01, "abs", "Gordon et al. 1966",
