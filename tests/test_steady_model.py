@@ -71,3 +71,11 @@ def test_bad_conditions_are_refused(kwargs, fragment):
     with pytest.raises(InputError) as err:
         steady_state(**kwargs)
     assert fragment in str(err.value)
+
+
+def test_cycle_rates_agree_with_the_explicit_fits_in_shortening():
+    """Eqs. 4.43-4.44 are fits to the cycle's F and G (Fig. 4.8). Over 0.05-0.4 V_m the measured
+    gaps are 0.2% (G) and 5.2% (F); the bounds leave room for rounding of the printed constants."""
+    s = steady_state(np.linspace(-0.4, -0.05, 36) * THESIS.V_m)
+    assert np.max(np.abs(s.G / s.G_cycle - 1)) < 0.01
+    assert np.max(np.abs(s.F / s.F_cycle - 1)) < 0.07

@@ -33,6 +33,8 @@ def steady_table(s: SteadyState) -> tuple[list[str], np.ndarray]:
         "T_am [ms]": s.T_am,
         "N_am": s.N_am,
         "N_s_cycle": s.N_s_cycle,
+        "F_cycle [1/s]": s.F_cycle * PER_MS_TO_PER_S,
+        "G_cycle [1/s]": s.G_cycle * PER_MS_TO_PER_S,
         "extrapolated": s.extrapolated.astype(float),
     }
     return list(columns), np.column_stack(list(columns.values()))

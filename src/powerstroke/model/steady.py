@@ -62,6 +62,8 @@ class SteadyState:
     energy_rate: np.ndarray  #: e N_am / T_am + c1 [pN nm/ms], Eq. 4.26
     energy_rate_fg: np.ndarray  #: e Z F G / (F + G) + c1 [pN nm/ms], Eq. 4.35
     N_s_cycle: np.ndarray  #: N_am T_am_s / T_am, Eq. 4.34
+    F_cycle: np.ndarray  #: F from the cycle, G N_s / (Z - N_s) (Eqs. 4.4, 4.34) [1/ms]
+    G_cycle: np.ndarray  #: G from the cycle, 1 / T_am_s (Eqs. 4.28, 4.32) [1/ms]
     T_am1: np.ndarray  #: [ms], Eq. 4.27
     T_am_s: np.ndarray  #: [ms], Eqs. 4.28/4.32
     T_am: np.ndarray  #: [ms], Eqs. 4.29/4.32
@@ -122,13 +124,17 @@ def steady_state(
     bridges_scale = Z / p.A01 * condition_scale
     atp_per_ms = N_am / cycle.T_am * bridges_scale * g3 / g3_ref
     F_tension = tension(N_s, x_bar, p)
+    N_s_cycle = N_am * cycle.T_am_s / cycle.T_am * bridges_scale
+    G_cycle = g3 / g3_ref / cycle.T_am_s
+    free = np.maximum(Z - N_s_cycle, 0.0)
+    F_cycle = np.divide(G_cycle * N_s_cycle, free, out=np.zeros_like(free), where=free > 0)
 
     result = SteadyState(
         velocity=v, theta_dot=theta_dot, A42=A42, x_bar=x_bar, Z=Z, N_s=N_s,
         tension=F_tension, tension_external=F_tension + p.A46 * v, F=F, G=G,
         energy_rate=p.e * atp_per_ms + iso.c1,
         energy_rate_fg=p.e * N_s * G + iso.c1,
-        N_s_cycle=N_am * cycle.T_am_s / cycle.T_am * bridges_scale,
+        N_s_cycle=N_s_cycle, F_cycle=F_cycle, G_cycle=G_cycle,
         T_am1=cycle.T_am1, T_am_s=cycle.T_am_s, T_am=cycle.T_am, N_am=N_am * bridges_scale,
         refractory=cycle.refractory, extrapolated=v > p.V_m * (1 + 1e-9), params=p, conditions=cond,
     )
