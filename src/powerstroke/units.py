@@ -30,10 +30,7 @@ INTERNAL = {
 
 @lru_cache(maxsize=1)
 def registry() -> pint.UnitRegistry:
-    ureg = pint.UnitRegistry()
-    # Molar concentrations are written uM / mM / M by physiologists.
-    ureg.define("molar = mole / liter = M")
-    return ureg
+    return pint.UnitRegistry()
 
 
 def to_internal(text: str | float | int, unit: str, name: str) -> float:

@@ -11,6 +11,8 @@ import math
 from dataclasses import dataclass
 from functools import lru_cache
 
+import numpy as np
+
 from ..errors import ParameterError
 from ..parameters import ParameterSet
 
@@ -44,8 +46,6 @@ class IsometricConstants:
 
 def head_power(theta_dot, A42, A41):
     """Eq. 4.19: mechanical output power Q theta_dot of the strong state [pN nm/ms]."""
-    import numpy as np
-
     return A42 * theta_dot * np.sqrt(np.maximum(A41**2 - theta_dot**2, 0.0)) / A41
 
 

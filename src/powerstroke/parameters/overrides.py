@@ -25,10 +25,14 @@ def load_parameter_file(path: str | Path, base: ParameterSet) -> ParameterSet:
         raise ParameterError(f"{path}: no such parameter file") from None
     except (tomllib.TOMLDecodeError, UnicodeDecodeError) as err:
         raise ParameterError(f"{path}: not valid TOML ({err})") from None
-    table = data.get("parameters", data) if isinstance(data.get("parameters"), dict) else data
-    extra = [k for k in data if k != "parameters" and table is not data]
-    if extra:
-        raise ParameterError(f"{path}: unknown top-level key {extra[0]!r}; allowed: [parameters]")
+    table = data
+    if "parameters" in data:
+        table = data["parameters"]
+        extra = [k for k in data if k != "parameters"]
+        if not isinstance(table, dict):
+            raise ParameterError(f"{path}: 'parameters' must be a table of NAME = \"VALUE UNIT\"")
+        if extra:
+            raise ParameterError(f"{path}: unknown top-level key {extra[0]!r}; allowed: [parameters]")
     for key, value in table.items():
         if key not in base.specs:
             raise ParameterError(f"{path}: " + _unknown(key, base.specs))
