@@ -77,7 +77,8 @@ def isometric_constants(p: ParameterSet) -> IsometricConstants:
     if c3 <= 0:
         raise ParameterError(
             f"parameters imply a negative invariant refractory period T_b + T_m1 = {c3:.4g} ms "
-            "(Eq. 4.29-4.30); T_am0 must exceed T_am1 + T_am_s + T_am2 + T_am_w"
+            "(Eq. 4.29-4.30): T_am0 must exceed T_am1 + T_am_s0 + T_am2 + T_am_w; note that E0 = E0_ratio T0 V_m "
+            "sets N_am0 and hence T_am_s0, so V_m, T0, E0_ratio and T_am0 must change together"
         )
     T_am2_0 = (p.e - power0 * T_am_s0) / p.P_ha  # Eq. 3.9
     return IsometricConstants(
