@@ -51,7 +51,7 @@ def to_internal(text: str | float | int, unit: str, name: str) -> float:
             )
         return float(text)
     try:
-        quantity = ureg.Quantity(str(text).strip())
+        quantity = _parse(ureg, str(text).strip())
     except Exception:
         raise ParameterError(f"{name}: cannot read {text!r} as a quantity; write it like \"2.1 um/s\"") from None
     if not isinstance(quantity, pint.Quantity):  # pint returns a plain number for "3"
@@ -66,3 +66,11 @@ def to_internal(text: str | float | int, unit: str, name: str) -> float:
         raise ParameterError(
             f"{name}: {text!r} has the wrong dimension; expected a quantity convertible to {unit}"
         ) from None
+
+
+def _parse(ureg: pint.UnitRegistry, text: str):
+    try:
+        return ureg.Quantity(text)
+    except pint.errors.OffsetUnitCalculusError:  # "8.1 degC": number and offset unit, not a product
+        number, _, unit = text.partition(" ")
+        return ureg.Quantity(float(number), unit.strip())
