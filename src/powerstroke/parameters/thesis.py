@@ -77,6 +77,30 @@ SPECS: tuple[Parameter, ...] = (
     P("A73", "5.79e18 s^2/m^3", "ms^2/nm^3", "Eq. 4.45, Sec. 4.5.4", (-INF, INF), "F during fast stretch, cubic"),
     P("A74", "-1.85e24 s^3/m^4", "ms^3/nm^4", "Eq. 4.45, Sec. 4.5.4", (-INF, INF), "F during fast stretch, quartic"),
     P("A75", "73.16 1/um", "1/nm", "Eq. 4.46, Sec. 4.5.4", (-INF, INF), "G during fast stretch"),
+    # --- chapter 5: G at the onset of activation, Eq. 5.5 (printed SI, consistent) ---
+    P("A90", "1.7e13 s^2/m^2", "ms^2/nm^2", "Eq. 5.5, Sec. 5.2", (0, 1e6), "sharpness of the activation-onset reduction of G"),
+    P("A91", "1e-12 m^2/s^2", "nm^2/ms^2", "Eq. 5.5, Sec. 5.2", (0, 1e6), "squared sliding speed below which the reduction acts"),
+    # --- chapter 5: phi, Eqs. 5.9-5.10. PROVISIONAL: printed units cannot all be right; this is
+    # the reading that reproduces the T1 intercepts best (docs/chapter5-prototype-findings.md). ---
+    P("A83", "6e3 nm^2*ms^2", "nm^2*ms^2", "Eq. 5.9, Sec. 5.2 (provisional reading)", (0, 1e9), "phi: rapid-phase term, shortening", "6e-9 m^2/s^2"),
+    P("A84", "4.3177e-6 s^2", "ms^2", "Eq. 5.9, Sec. 5.2", (-1e6, 1e6), "phi: velocity term, shortening"),
+    P("A85", "5.3e-12 nm*ms", "nm*ms", "Eq. 5.9, Sec. 5.2 (provisional reading)", (-1e6, 1e6), "phi: negative-extension term, shortening", "5.3e-12 nm*ms^2"),
+    P("A86", "0.47 1/nm", "1/nm", "Eq. 5.9, Sec. 5.2 (theta_dot in rad/s in the exponent)", (0, 1e3), "phi: decay of the negative-extension term"),
+    P("A87", "1e12 s^2/m^2", "ms^2/nm^2", "Eq. 5.9, Sec. 5.2 (printed 1e-12, which makes the term vanish)", (0, 1e9), "phi: velocity gate, shortening", "1e-12 s^2/m^2"),
+    P("A92", "3e-3 s^2", "ms^2", "Eq. 5.10, Sec. 5.2", (-1e9, 1e9), "phi: rapid-phase term, lengthening"),
+    P("A93", "1e16 s^2/m^2", "ms^2/nm^2", "Eq. 5.10, Sec. 5.2", (0, 1e9), "phi: velocity gate, lengthening"),
+    P("A94", "2.704e-5 s^2", "ms^2", "Eq. 5.10, Sec. 5.2", (-1e6, 1e6), "phi: velocity term, lengthening"),
+    P("A95_high", "600 nm*s", "nm*ms", "Eq. 5.10, Sec. 5.2 (x_bar > 9 nm; provisional reading)", (-1e9, 1e9), "phi: recovery term, lengthening", "600 nm"),
+    P("A96_high", "47 rad/s", "rad/ms", "Eq. 5.10, Sec. 5.2 (x_bar > 9 nm)", (1e-9, 1e3), "phi: recovery offset, lengthening", "47 s^-2"),
+    P("A95_low", "350 nm*s", "nm*ms", "Eq. 5.10, Sec. 5.2 (x_bar_0 < x_bar < 9 nm; provisional reading)", (-1e9, 1e9), "phi: recovery term, lengthening", "350 nm"),
+    P("A96_low", "300 rad/s", "rad/ms", "Eq. 5.10, Sec. 5.2 (x_bar_0 < x_bar < 9 nm)", (1e-9, 1e3), "phi: recovery offset, lengthening", "300 s^-2"),
+    P("phi_split", "9 nm", "nm", "Sec. 5.2", (0, 20), "x_bar at which A95, A96 switch"),
+    # --- chapter 5: temperature, Sec. 5.3.3 ---
+    P("temperature_ref", "1 degC", "degC", "Sec. 5.3.3", (-5, 40), "temperature of the identified parameters"),
+    P("temperature_warm", "8.1 degC", "degC", "Sec. 5.3.3", (-5, 40), "the thesis's second temperature"),
+    P("Sc1", "1.65", "", "Sec. 5.3.3", (0.1, 10), "V_m (and F, G, theta_dot) at temperature_warm over temperature_ref"),
+    P("Sc2", "1.5", "", "Sec. 5.3.3", (0.1, 10), "isometric force at temperature_warm over temperature_ref"),
+    P("k_share", "0.34", "", "Sec. 5.3.3", (0, 1), "share of the force change carried by k (the rest by A42)"),
 )
 
 THESIS = ParameterSet(SPECS, name="thesis (frog, ~0 C)")

@@ -1,0 +1,293 @@
+"""The dynamic model of chapter 5: N_s and x_bar in time (Eqs. 4.3, 5.3-5.10).
+
+Reading (docs/chapter5-prototype-findings.md, docs/thesis-decoding.md section 9):
+
+* theta_dot follows x_bar through the power balance (Eq. 4.23) on its steady curve: for the
+  current x_bar, v*(x_bar) is the steady velocity whose steady extension is x_bar (Eqs. 4.23,
+  4.25, 4.41, 4.42), and theta_dot = theta_ss(v*). This makes the torque A42 and the branch
+  of the ellipse single-valued; it is exact in every steady state.
+* F and IG are Eqs. 4.43-4.46 with v_a replaced through theta_dot (Eqs. 5.3-5.4), i.e. taken
+  at v*; calcium and ATP scale them as in the steady state.
+* Eq. 5.5: G = IG / (1 + exp(A90 (A91 - v_a^2)) [theta_ddot (theta_dot - theta_dot_0)]^2),
+  the bracket in SI (rad/s^2 * rad/s).
+* Eq. 5.6 with the exact psi of Eq. 5.8 and theta_ddot = theta' x_bar_dot becomes
+  x_bar_dot (1 - phi theta') = v_a - v*(x_bar); D = 1 - phi theta' is bounded below by D_MIN
+  (a regularisation: counted, reported, never silent).
+* Temperature (Sec. 5.3.3): the reference model is evaluated at x_bar / a, where a is the
+  share of the force change carried by A42; theta_dot, v*, F and G are then multiplied by Sc1,
+  k by the rest of the force change.
+
+Everything here is scalar float arithmetic on a flat tuple of constants, so that the same
+code runs under numba. Units: nm, ms, pN, rad.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import NamedTuple
+
+from ..errors import InputError
+from ..parameters import ParameterSet
+from .activation import atp_factor, atp_rate_factors, calcium_factor, overlap_bridges
+from .isometric import isometric_constants
+
+D_MIN = 0.05  #: lower bound of 1 - phi theta' (regularisation, see module docstring)
+YIELD_SLOPE = 50.0  #: dv*/dx_bar above the highest steady extension [1/ms] (regularisation)
+SI_BRACKET = 1e9  #: theta_ddot [rad/ms^2] * theta_dot [rad/ms] -> rad/s^2 * rad/s
+
+
+class Constants(NamedTuple):
+    """Flat constants of the dynamic model at given conditions and temperature (internal units)."""
+
+    l_cos: float
+    k_ref: float
+    A41: float
+    A42_0: float
+    A43: float
+    A44: float
+    A46: float
+    A63: float
+    A64: float
+    A65: float
+    A66: float
+    A10: float
+    A11: float
+    A12: float
+    A13: float
+    A14: float
+    A15: float
+    A16: float
+    A17: float
+    A71: float
+    A72: float
+    A73: float
+    A74: float
+    A75: float
+    A83: float
+    A84: float
+    A85: float
+    A86: float
+    A87: float
+    A92: float
+    A93: float
+    A94: float
+    A95_high: float
+    A96_high: float
+    A95_low: float
+    A96_low: float
+    phi_split: float
+    A90: float
+    A91: float
+    v_low: float  #: steady velocity where x_bar = 0 (theta_dot = A41) [nm/ms]
+    x_0: float  #: isometric x_bar of the reference model [nm]
+    x_a66: float  #: steady x_bar at A66 [nm]
+    v_peak: float  #: stretch rate of the highest steady x_bar [nm/ms]
+    x_peak: float  #: highest steady x_bar [nm]
+    Z: float  #: bridges in the overlap
+    n_scale: float  #: N2 N3 / N3_ref (Eq. 4.8 relative to the reference)
+    g_scale: float  #: g3 / g3_ref (Eq. 4.2)
+    sc1: float  #: rate and velocity scale (temperature)
+    x_scale: float  #: A42 scale a (temperature)
+    k: float  #: elastic stiffness at this temperature [pN/nm]
+    T0: float  #: reference isometric tension [pN]
+
+
+# --- the steady curve of the reference model -------------------------------------------
+
+def theta_ss(v, c):
+    """Eqs. 4.25 / 4.42 [rad/ms]."""
+    return c.A43 + c.A44 * v if v < c.A66 else c.A65 * (v - c.A66)
+
+
+def _dtheta_ss(v, c):
+    return c.A44 if v < c.A66 else c.A65
+
+
+def _A42(v, c):
+    """Eq. 4.41."""
+    if v <= 0.0:
+        return c.A42_0
+    return c.A42_0 * (c.A63 * v + 1.0) / (c.A64 * v + 1.0)
+
+
+def _dA42(v, c):
+    if v <= 0.0:
+        return 0.0
+    return c.A42_0 * (c.A63 - c.A64) / (c.A64 * v + 1.0) ** 2
+
+
+def x_ss(v, c):
+    """Steady x_bar of the reference model at velocity v (Eq. 4.23) [nm]."""
+    th = theta_ss(v, c)
+    root = math.sqrt(max(c.A41 * c.A41 - th * th, 0.0))
+    return _A42(v, c) * root / (c.A41 * c.l_cos * c.k_ref)
+
+
+def dx_ss(v, c):
+    th = theta_ss(v, c)
+    root = math.sqrt(max(c.A41 * c.A41 - th * th, 1e-300))
+    return (_dA42(v, c) * root - _A42(v, c) * th * _dtheta_ss(v, c) / root) / (c.A41 * c.l_cos * c.k_ref)
+
+
+def steady_velocity(x, c):
+    """v*(x_bar) of the reference model and theta' = d theta_dot / d x_bar at it.
+
+    Safeguarded Newton inside the smooth piece of the steady curve that holds x (the curve
+    has kinks at v = 0 and v = A66).
+    """
+    if x <= 0.0:
+        return c.v_low, 0.0
+    if x >= c.x_peak:
+        v = c.v_peak + (x - c.x_peak) * YIELD_SLOPE
+        return v, _dtheta_ss(v, c) * YIELD_SLOPE
+    if x < c.x_0:
+        lo, hi = c.v_low, 0.0
+    elif x < c.x_a66:
+        lo, hi = 0.0, c.A66
+    else:
+        lo, hi = c.A66, c.v_peak
+    v = 0.5 * (lo + hi)
+    for _ in range(60):
+        f = x_ss(v, c) - x
+        if abs(f) < 1e-12 or hi - lo < 1e-13:
+            break
+        if f > 0.0:
+            hi = v
+        else:
+            lo = v
+        d = dx_ss(v, c)
+        step = v - f / d if d > 0.0 else 0.5 * (lo + hi)
+        v = step if lo < step < hi else 0.5 * (lo + hi)
+    return v, _dtheta_ss(v, c) / max(dx_ss(v, c), 1e-12)
+
+
+def reference_F_G(v, c):
+    """Eqs. 4.43-4.46 at the reference conditions [1/ms] (non-negative)."""
+    if v <= c.A66:
+        F = ((c.A11 * v + c.A10) * v + c.A17) / (c.A13 * v + c.A12)
+        G = (c.A14 * v + c.A17) / (c.A16 * v + c.A15)
+    else:
+        F = v * (c.A71 + v * (c.A72 + v * (c.A73 + v * c.A74)))
+        G = c.A75 * v
+    return max(F, 0.0), max(G, 0.0)
+
+
+# --- phi, Eqs. 5.9-5.10 ---------------------------------------------------------------
+
+def phi(x, th, v_a, c):
+    """Eq. 5.9 (x_bar <= x_bar_0) and Eq. 5.10 (x_bar > x_bar_0) [nm ms / rad]. Reference model units."""
+    if x <= c.x_0:
+        xs = max(x, 1e-3)
+        rapid = c.A83 * th * (1.0 - math.exp(-c.A87 * v_a * v_a)) / xs
+        negative = c.A85 * math.exp(min(-c.A86 * x * th * 1e3, 200.0))  # theta_dot in rad/s
+        return rapid + c.A84 * v_a + negative
+    gate = math.exp(-min(c.A93 * v_a * v_a, 700.0))
+    lag = c.A43 - th
+    A95, A96 = (c.A95_high, c.A96_high) if x > c.phi_split else (c.A95_low, c.A96_low)
+    return c.A92 * lag * x * (1.0 - gate) + c.A94 * v_a - A95 * gate * lag / (A96 + th)
+
+
+class Rates(NamedTuple):
+    x_dot: float
+    N_dot: float
+    theta_dot: float
+    F: float
+    G: float
+    D: float
+    clipped: bool
+
+
+def derivatives(x, N, v_a, c) -> Rates:
+    """dx_bar/dt (Eq. 5.6) and dN_s/dt (Eq. 4.3) at state (x_bar, N_s) and sliding velocity v_a."""
+    a, s = c.x_scale, c.sc1
+    x_ref = x / a
+    v_ref, dth_ref = steady_velocity(x_ref, c)
+    th_ref = theta_ss(v_ref, c) if x_ref > 0.0 else c.A41
+    phi_value = phi(x_ref, th_ref, v_a / s, c)  # reference-model units
+    D = 1.0 - phi_value * dth_ref
+    clipped = D < D_MIN
+    D = max(D, D_MIN)
+    x_dot = (v_a - s * v_ref) / D
+    theta_dot = s * th_ref
+    theta_ddot = s * dth_ref / a * x_dot
+    F_ref, G_ref = reference_F_G(v_ref, c)
+    n = F_ref / (F_ref + G_ref) * c.n_scale if F_ref + G_ref > 0.0 else 0.0
+    G_steady = s * G_ref * c.g_scale
+    F = G_steady * n / (1.0 - n)
+    bracket = theta_ddot * (theta_dot - s * c.A43) * SI_BRACKET / (s * s)
+    G = G_steady / (1.0 + math.exp(min(c.A90 * (c.A91 - v_a * v_a / (s * s)), 700.0)) * bracket * bracket)
+    N_dot = F * (c.Z - N) - G * N
+    return Rates(x_dot, N_dot, theta_dot, F, G, D, clipped)
+
+
+def tension(x, N, v_a, c):
+    """External tension k N_s x_bar + A46 v_a [pN] (Eq. 3.3 and the viscous term of Sec. 4.5.2)."""
+    return c.k * N * x + c.A46 * v_a
+
+
+# --- building the constants -------------------------------------------------------------
+
+def temperature_scales(p: ParameterSet, temperature_C: float) -> tuple[float, float, float]:
+    """(Sc1, force scale of A42, force scale of k) at ``temperature_C`` (Sec. 5.3.3).
+
+    Between temperature_ref and temperature_warm the thesis gives Sc1 and Sc2; powerstroke
+    interpolates them exponentially in temperature (a Q10 law), which reproduces both points.
+    """
+    span = p.temperature_warm - p.temperature_ref
+    fraction = (temperature_C - p.temperature_ref) / span
+    sc1 = p.Sc1**fraction
+    sc2 = p.Sc2**fraction
+    k_factor = 1.0 + p.k_share * (sc2 - 1.0)  # "34% of the change in F_m0 came from k"
+    return sc1, sc2 / k_factor, k_factor
+
+
+def build_constants(p: ParameterSet, pca=4.5, atp_mM=5.0, sarcomere_length_um=2.1, temperature_C=None) -> Constants:
+    iso = isometric_constants(p)
+    if temperature_C is None:
+        temperature_C = p.temperature_ref
+    sc1, x_scale, k_factor = temperature_scales(p, temperature_C)
+    f3, g3 = atp_rate_factors(atp_mM, p)
+    _, g3_ref = atp_rate_factors(p.atp_ref, p)
+    n_scale = float(calcium_factor(pca, p) * atp_factor(atp_mM, p) / atp_factor(p.atp_ref, p))
+    names = Constants._fields
+    base = dict(
+        l_cos=iso.l_cos, k_ref=p.k, A41=iso.A41, A42_0=iso.A42_0, A43=iso.A43, A44=iso.A44,
+        v_low=(iso.A41 - iso.A43) / iso.A44, Z=float(overlap_bridges(sarcomere_length_um * 1e3, p)),
+        n_scale=n_scale, g_scale=float(g3 / g3_ref), sc1=sc1, x_scale=x_scale, k=p.k * k_factor, T0=p.T0,
+        x_0=0.0, x_a66=0.0, v_peak=0.0, x_peak=0.0,
+    )
+    for name in names:
+        if name not in base:
+            base[name] = getattr(p, name)
+    c = Constants(**base)
+    x_0, x_a66 = x_ss(0.0, c), x_ss(c.A66, c)
+    v_peak = _peak_stretch_rate(c)
+    c = c._replace(x_0=x_0, x_a66=x_a66, v_peak=v_peak, x_peak=x_ss(v_peak, c))
+    if n_scale * max(_max_reference_fraction(c), 0.0) >= 1.0:
+        raise InputError("these conditions ask for more strongly bound bridges than the overlap holds")
+    return c
+
+
+def _peak_stretch_rate(c: Constants) -> float:
+    """The stretch rate beyond which the steady x_bar falls again (no steady state above it)."""
+    lo, hi = c.A66 * 1.0001, 100.0
+    if dx_ss(hi, c) > 0:
+        return hi
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        if dx_ss(mid, c) > 0:
+            lo = mid
+        else:
+            hi = mid
+    return lo
+
+
+def _max_reference_fraction(c: Constants) -> float:
+    best = 0.0
+    v = c.v_low
+    while v < c.v_peak:
+        F, G = reference_F_G(v, c)
+        if F + G > 0:
+            best = max(best, F / (F + G))
+        v += 0.01
+    return best

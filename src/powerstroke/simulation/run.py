@@ -1,0 +1,141 @@
+"""``simulate(protocol, params)``: one entry point for a dynamic run (chapter 5)."""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from ..errors import NumericalError
+from ..model.transient import Constants, build_constants, derivatives, reference_F_G, tension
+from ..parameters import THESIS, ParameterSet
+from ..protocols.schema import Protocol
+from .segments import Segment, build_segments
+from .system import LENGTH, N_S, SLACK, V_A, X_BAR, Mode, rhs, sliding_velocity
+
+RTOL, ATOL = 1e-8, 1e-10
+
+
+@dataclass(frozen=True)
+class SimulationResult:
+    """States and outputs of a run, with everything needed to reproduce it. Internal units."""
+
+    t: np.ndarray  #: [ms]
+    N_s: np.ndarray
+    x_bar: np.ndarray  #: [nm]
+    length: np.ndarray  #: half-sarcomere length change [nm]
+    velocity: np.ndarray  #: v_a [nm/ms], + = stretch
+    tension: np.ndarray  #: external tension [pN]
+    theta_dot: np.ndarray  #: [rad/ms]
+    F: np.ndarray  #: [1/ms]
+    G: np.ndarray  #: [1/ms]
+    slack: np.ndarray  #: True while the fibre is held at the tension floor
+    segment: np.ndarray  #: index of the protocol step each sample belongs to
+    segments: tuple[Segment, ...]
+    constants: Constants
+    params: ParameterSet = field(repr=False)
+    protocol: Protocol = field(repr=False)
+    stats: dict = field(default_factory=dict)
+
+    @property
+    def T0(self) -> float:
+        return self.params.T0
+
+    @property
+    def x_bar_0(self) -> float:
+        return self.constants.x_0 * self.constants.x_scale
+
+
+def initial_state(c: Constants) -> np.ndarray:
+    """Isometric steady state at these conditions."""
+    F, G = reference_F_G(0.0, c)
+    y = np.zeros(5)
+    y[N_S] = c.Z * F / (F + G) * c.n_scale
+    y[X_BAR] = c.x_0 * c.x_scale
+    return y
+
+
+def simulate(protocol: Protocol, params: ParameterSet = THESIS, rtol: float = RTOL, atol: float = ATOL) -> SimulationResult:
+    """Integrate ``protocol`` step by step; returns states, outputs and solver statistics."""
+    started = time.perf_counter()
+    c = build_constants(params, protocol.pca, protocol.atp_mM, protocol.sarcomere_length_um, protocol.temperature_C)
+    floor = protocol.tension_floor * c.T0
+    y = initial_state(c)
+    segments = build_segments(protocol, params.V_m, start_load=float(tension(y[X_BAR], y[N_S], 0.0, c) / c.T0))
+    chunks, stats = [], {"nfev": 0, "events": 0, "slack_entries": 0, "D_clipped": 0, "segments": len(segments)}
+    counter = [0]
+    for k, seg in enumerate(segments):
+        if seg.reset:
+            y = np.zeros(5)
+        if seg.load_controlled:
+            # The load starts from the tension the fibre holds when the clamp begins.
+            seg = _with_start_load(seg, float(tension(y[X_BAR], y[N_S], y[V_A], c) / c.T0))
+            segments[k] = seg
+            if seg.mass == 0.0:
+                y[V_A] = sliding_velocity(seg.t0, y, Mode(seg, False, floor), c)
+        y[SLACK] = 0.0
+        t = seg.t0
+        slack = False
+        while t < seg.t1 - 1e-12:
+            mode = Mode(seg, slack, floor)
+            events = [] if seg.load_controlled else [_slack_event(mode, c, floor)]
+            sol = solve_ivp(rhs, (t, seg.t1), y, method="LSODA", args=(mode, c, counter), events=events,
+                            rtol=rtol, atol=atol, max_step=seg.max_step)
+            stats["nfev"] += sol.nfev
+            if sol.status < 0:
+                raise NumericalError(f"{seg.label}: the solver failed at t = {sol.t[-1]:.6g} ms ({sol.message})")
+            chunks.append(_outputs(sol.t, sol.y, mode, c, k, protocol))
+            t, y = sol.t[-1], sol.y[:, -1].copy()
+            if sol.status == 1:  # slack entry or exit
+                stats["events"] += 1
+                slack = not slack
+                stats["slack_entries"] += slack
+                y[SLACK] = 0.0
+                t = np.nextafter(t, np.inf)
+                if stats["events"] > 10000:
+                    raise NumericalError(f"{seg.label}: the fibre switches between slack and taut without end")
+    stats["D_clipped"] = counter[0]
+    stats["wall_time_s"] = time.perf_counter() - started
+    columns = {key: np.concatenate([ch[key] for ch in chunks]) for key in chunks[0]}
+    for key in ("tension", "N_s", "x_bar"):
+        if not np.all(np.isfinite(columns[key])):
+            raise NumericalError(f"the run produced a non-finite {key}; please report the protocol")
+    return SimulationResult(**columns, segments=tuple(segments), constants=c, params=params,
+                            protocol=protocol, stats=stats)
+
+
+def _with_start_load(seg: Segment, start: float) -> Segment:
+    from dataclasses import replace
+
+    return replace(seg, load=(start, seg.load[1], seg.load[2]))
+
+
+def _slack_event(mode: Mode, c: Constants, floor: float):
+    if mode.slack:
+        def back_to_taut(t, y, *args):
+            return y[SLACK]
+        back_to_taut.terminal, back_to_taut.direction = True, -1
+        return back_to_taut
+
+    def reaches_floor(t, y, *args):
+        v = mode.segment.commanded_velocity(t)
+        return tension(y[X_BAR], y[N_S], v, c) - floor if v < 0.0 else 1.0
+    reaches_floor.terminal, reaches_floor.direction = True, -1
+    return reaches_floor
+
+
+def _outputs(t, Y, mode: Mode, c: Constants, index: int, protocol: Protocol) -> dict:
+    n = t.size
+    v = np.array([sliding_velocity(t[i], Y[:, i], mode, c) for i in range(n)])
+    rates = [derivatives(max(Y[X_BAR, i], 0.0), Y[N_S, i], v[i], c) for i in range(n)]
+    T = c.k * Y[N_S] * Y[X_BAR] + c.A46 * v
+    if mode.slack:
+        T = np.full(n, protocol.tension_floor * c.T0)
+    return {
+        "t": t, "N_s": Y[N_S].copy(), "x_bar": Y[X_BAR].copy(), "length": Y[LENGTH].copy(), "velocity": v,
+        "tension": T, "theta_dot": np.array([r.theta_dot for r in rates]),
+        "F": np.array([r.F for r in rates]), "G": np.array([r.G for r in rates]),
+        "slack": np.full(n, mode.slack), "segment": np.full(n, mode.segment.step_index),
+    }

@@ -1,0 +1,101 @@
+"""Protocol steps as integration segments: time span, control mode and input."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..protocols.profiles import quintic_displacement, quintic_velocity
+from ..protocols.schema import Activate, Hold, LengthStep, LengthTrace, LoadClamp, Protocol, Ramp
+
+G_ACCEL_NM_PER_MS2 = 9.81e3  #: gravity, 9.81 m/s^2 = 9810 nm/ms^2
+
+
+@dataclass(frozen=True)
+class Segment:
+    """One smooth piece of a protocol. Length control unless ``load`` is set."""
+
+    t0: float  #: [ms]
+    t1: float  #: [ms]
+    label: str
+    step_index: int
+    reset: bool = False  #: activation from rest at t0 (N_s = 0, x_bar = 0)
+    velocity: float = 0.0  #: constant commanded velocity [nm/ms]
+    quintic: tuple[float, float] | None = None  #: (amplitude nm, duration ms) from t0
+    trace: tuple[np.ndarray, np.ndarray] | None = None  #: (time ms, length nm) from t0
+    load: tuple[float, float, float] | None = None  #: (start, end [T0], ramp ms)
+    mass: float = 0.0  #: effective mass per half-sarcomere velocity [T0 ms^2/nm]
+    viscosity: float = 0.0  #: [T0 ms/nm]
+    max_step: float = 1.0  #: solver step bound [ms]
+
+    @property
+    def load_controlled(self) -> bool:
+        return self.load is not None
+
+    def commanded_velocity(self, t: float) -> float:
+        tau = t - self.t0
+        if self.quintic is not None:
+            return quintic_velocity(tau, *self.quintic)
+        if self.trace is not None:
+            times, lengths = self.trace
+            i = int(np.clip(np.searchsorted(times, tau, side="right") - 1, 0, len(times) - 2))
+            return float((lengths[i + 1] - lengths[i]) / (times[i + 1] - times[i]))
+        return self.velocity
+
+    def commanded_length(self, t: float) -> float:
+        """Commanded length change since t0 [nm]."""
+        tau = t - self.t0
+        if self.quintic is not None:
+            return quintic_displacement(tau, *self.quintic)
+        if self.trace is not None:
+            return float(np.interp(tau, *self.trace))
+        return self.velocity * tau
+
+    def external_load(self, t: float) -> float:
+        start, end, ramp = self.load
+        if ramp <= 0.0 or t - self.t0 >= ramp:
+            return end
+        return start + (end - start) * (t - self.t0) / ramp
+
+
+def build_segments(protocol: Protocol, V_m: float, start_load: float = 1.0) -> list[Segment]:
+    """Split a protocol into segments at every point where its input is not smooth."""
+    segments: list[Segment] = []
+    t = 0.0
+    for i, step in enumerate(protocol.steps):
+        label = f"step[{i + 1}] {step.kind}"
+        if isinstance(step, (Activate, Hold)):
+            segments.append(Segment(t, t + step.duration, label, i, reset=isinstance(step, Activate),
+                                    max_step=min(1.0, step.duration)))
+            t += step.duration
+        elif isinstance(step, Ramp):
+            segments.append(Segment(t, t + step.duration, label, i, velocity=step.velocity,
+                                    max_step=min(0.5, step.duration / 20)))
+            t += step.duration
+        elif isinstance(step, LengthStep):
+            segments.append(Segment(t, t + step.duration, label, i, quintic=(step.amplitude, step.duration),
+                                    max_step=step.duration / 100))
+            t += step.duration
+            segments.append(Segment(t, t + step.recovery, f"{label} recovery", i, max_step=0.05))
+            t += step.recovery
+        elif isinstance(step, LengthTrace):
+            times, lengths = np.asarray(step.time), np.asarray(step.length)
+            fine = float(np.min(np.diff(times)))
+            for j in range(len(times) - 1):  # piecewise linear: one segment per piece
+                piece = (times[j:j + 2] - times[j], lengths[j:j + 2] - lengths[j])
+                segments.append(Segment(t + times[j], t + times[j + 1], label, i, trace=piece,
+                                        max_step=min(0.5, fine)))
+            t += step.duration
+        elif isinstance(step, LoadClamp):
+            mass_T0 = step.load if step.mass is None else step.mass
+            # The load end moves n_hs times faster than one half-sarcomere: m n_hs dv_a/dt = L - T,
+            # and a mass whose weight is mass_T0 T0 has m / T0 = mass_T0 / g.
+            mass = mass_T0 * step.half_sarcomeres / G_ACCEL_NM_PER_MS2
+            load = (max(step.load, protocol.tension_floor), step.ramp)
+            segments.append(Segment(t, t + step.duration, label, i, load=(start_load, *load),
+                                    mass=mass, viscosity=step.viscosity / V_m, max_step=0.05))
+            t += step.duration
+        else:  # pragma: no cover - the loader admits no other kind
+            raise TypeError(step)
+    return segments

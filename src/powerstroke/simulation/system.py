@@ -1,0 +1,57 @@
+"""The ODE system of one segment in named state: N_s, x_bar, slack, v_a, length.
+
+Length control: v_a is the commanded velocity while the fibre is taut. If the external tension
+falls to the floor (1% T0, Sec. 5.2) during a commanded shortening, the fibre goes slack: the
+tension is held at the floor, v_a = (floor - k N_s x_bar)/A46, and the slack (motor length
+minus commanded length) grows until the command catches up.
+Load control: v_a is a state; the apparatus mass and viscosity set its acceleration.
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import numpy as np
+
+from ..model.transient import Constants, derivatives, tension
+from .segments import Segment
+
+N_S, X_BAR, SLACK, V_A, LENGTH = range(5)
+STATE_NAMES = ("N_s", "x_bar", "slack", "v_a", "length")
+
+
+class Mode(NamedTuple):
+    segment: Segment
+    slack: bool
+    floor: float  #: [pN]
+
+
+def sliding_velocity(t: float, y, mode: Mode, c: Constants) -> float:
+    seg = mode.segment
+    if seg.load_controlled:
+        if seg.mass > 0.0:
+            return y[V_A]
+        # Massless load: tension balances the load, (k N x + A46 v)/T0 + c v = L.
+        load = seg.external_load(t)
+        return (load - c.k * y[N_S] * y[X_BAR] / c.T0) / (c.A46 / c.T0 + seg.viscosity)
+    if mode.slack:
+        return (mode.floor - c.k * y[N_S] * y[X_BAR]) / c.A46
+    return seg.commanded_velocity(t)
+
+
+def rhs(t: float, y, mode: Mode, c: Constants, counter: list | None = None):
+    v_a = sliding_velocity(t, y, mode, c)
+    r = derivatives(max(y[X_BAR], 0.0), y[N_S], v_a, c)
+    if counter is not None:
+        counter[0] += r.clipped
+    dy = np.zeros(5)
+    dy[N_S] = r.N_dot
+    dy[X_BAR] = r.x_dot
+    dy[LENGTH] = v_a
+    seg = mode.segment
+    if seg.load_controlled and seg.mass > 0.0:
+        net = (seg.external_load(t) - tension(y[X_BAR], y[N_S], v_a, c) / c.T0) - seg.viscosity * v_a
+        dy[V_A] = net / seg.mass
+    elif mode.slack:
+        dy[SLACK] = v_a - seg.commanded_velocity(t)
+    return dy
