@@ -197,8 +197,12 @@ class Rates(NamedTuple):
     clipped: bool
 
 
-def derivatives(x, N, v_a, c) -> Rates:
-    """dx_bar/dt (Eq. 5.6) and dN_s/dt (Eq. 4.3) at state (x_bar, N_s) and sliding velocity v_a."""
+def derivatives(x, N, v_a, c, onset=True) -> Rates:
+    """dx_bar/dt (Eq. 5.6) and dN_s/dt (Eq. 4.3) at state (x_bar, N_s) and sliding velocity v_a.
+
+    ``onset`` applies the activation-onset reduction of G (Eq. 5.5); see docs/thesis-decoding.md
+    for why powerstroke applies it only while a fibre is being activated.
+    """
     a, s = c.x_scale, c.sc1
     x_ref = x / a
     v_ref, dth_ref = steady_velocity(x_ref, c)
@@ -214,8 +218,10 @@ def derivatives(x, N, v_a, c) -> Rates:
     n = F_ref / (F_ref + G_ref) * c.n_scale if F_ref + G_ref > 0.0 else 0.0
     G_steady = s * G_ref * c.g_scale
     F = G_steady * n / (1.0 - n)
-    bracket = theta_ddot * (theta_dot - s * c.A43) * SI_BRACKET / (s * s)
-    G = G_steady / (1.0 + math.exp(min(c.A90 * (c.A91 - v_a * v_a / (s * s)), 700.0)) * bracket * bracket)
+    G = G_steady
+    if onset:
+        bracket = theta_ddot * (theta_dot - s * c.A43) * SI_BRACKET / (s * s)
+        G = G_steady / (1.0 + math.exp(min(c.A90 * (c.A91 - v_a * v_a / (s * s)), 700.0)) * bracket * bracket)
     N_dot = F * (c.Z - N) - G * N
     return Rates(x_dot, N_dot, theta_dot, F, G, D, clipped)
 

@@ -39,7 +39,7 @@ _STEP_KEYS = {
     "hold": {"duration"},
     "ramp": {"velocity", "duration"},
     "length_step": {"amplitude", "duration", "recovery"},
-    "length_trace": {"file", "duration"},
+    "length_trace": {"file"},
     "load_clamp": {"load", "ramp", "duration", "mass", "viscosity", "muscle_length"},
 }
 
@@ -84,6 +84,8 @@ def load_protocol(path: str | Path) -> Protocol:
         data = tomllib.loads(path.read_text())
     except FileNotFoundError:
         raise InputError(f"{origin}: no such protocol file") from None
+    except OSError as err:
+        raise InputError(f"{origin}: cannot read the protocol file ({err.strerror})") from None
     except (tomllib.TOMLDecodeError, UnicodeDecodeError) as err:
         raise InputError(f"{origin}: not valid TOML ({err})") from None
     return protocol_from_dict(data, origin=origin, base_dir=path.parent)
@@ -99,7 +101,8 @@ def protocol_from_dict(data: dict, origin: str = "<protocol>", base_dir: Path | 
     steps_data = data.get("step")
     if not isinstance(steps_data, list) or not steps_data:
         r.fail("step", "at least one [[step]] table is required")
-    steps = tuple(_step(r, s, f"step[{i + 1}]", base_dir) for i, s in enumerate(steps_data))
+    sarcomere_um = r.quantity(head, "sarcomere_length", "protocol", "um", default=2.1, bounds=(0.5, 5.0))
+    steps = tuple(_step(r, s, f"step[{i + 1}]", base_dir, sarcomere_um * 500.0) for i, s in enumerate(steps_data))
     name = head.get("name", "")
     if not isinstance(name, str):
         r.fail("protocol.name", "must be a string")
@@ -108,18 +111,18 @@ def protocol_from_dict(data: dict, origin: str = "<protocol>", base_dir: Path | 
         name=name,
         pca=r.quantity(head, "pca", "protocol", "", default=4.5, bounds=(0.0, 14.0)),
         atp_mM=r.quantity(head, "atp", "protocol", "mM", default=5.0, bounds=(0.0, 100.0)),
-        sarcomere_length_um=r.quantity(head, "sarcomere_length", "protocol", "um", default=2.1, bounds=(0.5, 5.0)),
+        sarcomere_length_um=sarcomere_um,
         temperature_C=r.quantity(head, "temperature", "protocol", "degC", default=1.0, bounds=(-5.0, 40.0)),
         tension_floor=r.quantity(head, "tension_floor", "protocol", "", default=0.01, bounds=(0.0, 0.5)),
         source=origin,
     )
 
 
-def _step(r: _Reader, table, where: str, base_dir: Path | None):
+def _step(r: _Reader, table, where: str, base_dir: Path | None, half_sarcomere_nm: float | None = None):
     if not isinstance(table, dict):
         r.fail(where, "must be a table")
     kind = table.get("kind")
-    if kind not in _STEP_KEYS:
+    if not isinstance(kind, str) or kind not in _STEP_KEYS:
         r.fail(f"{where}.kind", f"{kind!r} is not a step kind; allowed: {', '.join(_STEP_KEYS)}")
     r.no_unknown(table, _STEP_KEYS[kind] | {"kind"}, where)
     q = lambda key, unit, **kw: r.quantity(table, key, where, unit, **kw)  # noqa: E731
@@ -139,13 +142,17 @@ def _step(r: _Reader, table, where: str, base_dir: Path | None):
     if kind == "length_trace":
         return _trace(r, table, where, base_dir)
     mass = table.get("mass", "proportional")
+    duration = q("duration", "ms", positive=True)
+    ramp = q("ramp", "ms", default=0.0, bounds=(0.0, 1e4))
+    if ramp > duration:
+        r.fail(f"{where}.ramp", f"{table['ramp']!r} is longer than the clamp's duration {table['duration']!r}")
     return LoadClamp(
         load=q("load", "", bounds=(0.0, 2.0)),
-        ramp=q("ramp", "ms", default=0.0, bounds=(0.0, 1e4)),
-        duration=q("duration", "ms", positive=True),
+        ramp=ramp,
+        duration=duration,
         mass=None if mass == "proportional" else q("mass", "", bounds=(0.0, 10.0)),
         viscosity=q("viscosity", "", default=0.0, bounds=(0.0, 100.0)),
-        half_sarcomeres=q("muscle_length", "nm", default=10e6, bounds=(1e3, 1e9)) / HALF_SARCOMERE_NM,
+        half_sarcomeres=q("muscle_length", "nm", default=10e6, bounds=(1e3, 1e9)) / (half_sarcomere_nm or HALF_SARCOMERE_NM),
     )
 
 
@@ -158,6 +165,10 @@ def _trace(r: _Reader, table: dict, where: str, base_dir: Path | None) -> Length
         rows = list(csv.DictReader(line for line in path.read_text().splitlines() if not line.startswith("#")))
     except FileNotFoundError:
         r.fail(f"{where}.file", f"no such file {str(path)!r}")
+    except (OSError, UnicodeDecodeError) as err:
+        r.fail(f"{where}.file", f"cannot read {str(path)!r} ({getattr(err, 'strerror', None) or err})")
+    if rows == [] and path.read_text().strip():
+        r.fail(f"{where}.file", f"{path}: has a header but no data rows")
     if not rows or not {"time [ms]", "length [nm]"} <= set(rows[0]):
         r.fail(f"{where}.file", f"{path}: needs columns 'time [ms]' and 'length [nm]'")
     try:
@@ -165,6 +176,8 @@ def _trace(r: _Reader, table: dict, where: str, base_dir: Path | None) -> Length
         length = tuple(float(row["length [nm]"]) for row in rows)
     except (TypeError, ValueError):
         r.fail(f"{where}.file", f"{path}: every time and length must be a number")
+    if not all(math.isfinite(x) for x in time + length):
+        r.fail(f"{where}.file", f"{path}: every time and length must be a finite number")
     if len(time) < 2 or time[0] != 0 or any(b <= a for a, b in zip(time, time[1:])):
         r.fail(f"{where}.file", f"{path}: times must start at 0 ms and increase")
     if length[0] != 0:

@@ -129,7 +129,7 @@ def _slack_event(mode: Mode, c: Constants, floor: float):
 def _outputs(t, Y, mode: Mode, c: Constants, index: int, protocol: Protocol) -> dict:
     n = t.size
     v = np.array([sliding_velocity(t[i], Y[:, i], mode, c) for i in range(n)])
-    rates = [derivatives(max(Y[X_BAR, i], 0.0), Y[N_S, i], v[i], c) for i in range(n)]
+    rates = [derivatives(max(Y[X_BAR, i], 0.0), Y[N_S, i], v[i], c, mode.segment.activating) for i in range(n)]
     T = c.k * Y[N_S] * Y[X_BAR] + c.A46 * v
     if mode.slack:
         T = np.full(n, protocol.tension_floor * c.T0)
