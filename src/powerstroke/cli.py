@@ -52,6 +52,21 @@ def build_parser() -> argparse.ArgumentParser:
     steady.add_argument("--out", type=Path, metavar="DIR", help="write steady_state.csv and force_velocity.png into DIR")
     _add_parameter_options(steady)
 
+    run = sub.add_parser("run", help="run a protocol file through the dynamic model of chapter 5")
+    run.add_argument("protocol", type=Path, metavar="PROTOCOL.toml")
+    run.add_argument("--out", type=Path, required=True, metavar="DIR",
+                     help="folder for timeseries.csv/.parquet, summary.json and tension_length.png")
+    _add_parameter_options(run)
+
+    steps = sub.add_parser("steps", help="Ford-Huxley-Simmons ladder of length steps from an isometric tetanus")
+    steps.add_argument("--amplitude", nargs="+", type=float, required=True, metavar="NM",
+                       help="step amplitudes in nm per half-sarcomere (negative = release)")
+    steps.add_argument("--duration", type=float, default=0.2, metavar="MS", help="duration of each step (default 0.2 ms)")
+    steps.add_argument("--recovery", type=float, default=40.0, metavar="MS", help="isometric hold after it (default 40 ms)")
+    steps.add_argument("--temperature", type=float, default=None, metavar="C", help="temperature in degC (default 1)")
+    steps.add_argument("--csv", type=Path, metavar="FILE", help="write the table to FILE")
+    _add_parameter_options(steps)
+
     params = sub.add_parser("params", help="list the parameter set with units, sources and bounds")
     _add_parameter_options(params)
     return parser
@@ -112,6 +127,44 @@ def _run_steady(args) -> int:
     return 0
 
 
+def _run_protocol(args) -> int:
+    from .output import write_run
+    from .protocols import load_protocol
+    from .simulation import simulate
+
+    protocol = load_protocol(args.protocol)  # validated before anything is written
+    p = _parameters(args)
+    if args.out.exists() and not args.out.is_dir():
+        raise InputError(f"--out {args.out} exists and is not a directory")
+    result = simulate(protocol, p, progress=_progress if sys.stderr.isatty() else None)
+    for path in write_run(result, args.out):
+        print(f"wrote {path}")
+    return 0
+
+
+def _progress(done: float, total: float) -> None:
+    width = 30
+    filled = int(width * done / total) if total > 0 else width
+    print(f"\r[{'#' * filled}{'.' * (width - filled)}] {done:9.1f} / {total:.1f} ms", end="", file=sys.stderr)
+    if done >= total:
+        print(file=sys.stderr)
+
+
+def _run_steps(args) -> int:
+    from .analysis.table import format_table, write_csv
+    from .experiments import step_ladder
+
+    p = _parameters(args)
+    columns, rows = step_ladder(args.amplitude, args.duration, recovery_ms=args.recovery,
+                                temperature_C=args.temperature, params=p)
+    if args.csv is not None:
+        write_csv(args.csv, columns, rows)
+        print(f"wrote {args.csv}")
+    else:
+        print(format_table(columns, rows))
+    return 0
+
+
 def _run_params(args) -> int:
     from .model.isometric import isometric_constants
 
@@ -128,7 +181,8 @@ def _run_params(args) -> int:
 def main(argv: list[str] | None = None) -> int:
     try:
         args = build_parser().parse_args(argv)
-        return {"steady": _run_steady, "params": _run_params}[args.command](args)
+        commands = {"steady": _run_steady, "run": _run_protocol, "steps": _run_steps, "params": _run_params}
+        return commands[args.command](args)
     except PowerstrokeError as err:
         print(f"powerstroke: error: {err}", file=sys.stderr)
         return 2

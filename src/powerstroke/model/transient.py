@@ -9,7 +9,8 @@ Reading (docs/chapter5-prototype-findings.md, docs/thesis-decoding.md section 9)
 * F and IG are Eqs. 4.43-4.46 with v_a replaced through theta_dot (Eqs. 5.3-5.4), i.e. taken
   at v*; calcium and ATP scale them as in the steady state.
 * Eq. 5.5: G = IG / (1 + exp(A90 (A91 - v_a^2)) [theta_ddot (theta_dot - theta_dot_0)]^2),
-  the bracket in SI (rad/s^2 * rad/s).
+  the bracket in the thesis's working units (rad/ms^2 * rad/ms; in SI it would suppress G in
+  every transient and no load clamp would settle).
 * Eq. 5.6 with the exact psi of Eq. 5.8 and theta_ddot = theta' x_bar_dot becomes
   x_bar_dot (1 - phi theta') = v_a - v*(x_bar); D = 1 - phi theta' is bounded below by D_MIN
   (a regularisation: counted, reported, never silent).
@@ -32,8 +33,9 @@ from .activation import atp_factor, atp_rate_factors, calcium_factor, overlap_br
 from .isometric import isometric_constants
 
 D_MIN = 0.05  #: lower bound of 1 - phi theta' (regularisation, see module docstring)
+PHI_BLEND = 0.02  #: width over which phi's branches are blended [nm] (regularisation)
 YIELD_SLOPE = 50.0  #: dv*/dx_bar above the highest steady extension [1/ms] (regularisation)
-SI_BRACKET = 1e9  #: theta_ddot [rad/ms^2] * theta_dot [rad/ms] -> rad/s^2 * rad/s
+BRACKET_UNIT = 1.0  #: Eq. 5.5's bracket in the thesis's working units, rad/ms^2 * rad/ms (see record)
 
 
 class Constants(NamedTuple):
@@ -174,17 +176,44 @@ def reference_F_G(v, c):
 
 # --- phi, Eqs. 5.9-5.10 ---------------------------------------------------------------
 
-def phi(x, th, v_a, c):
-    """Eq. 5.9 (x_bar <= x_bar_0) and Eq. 5.10 (x_bar > x_bar_0) [nm ms / rad]. Reference model units."""
-    if x <= c.x_0:
-        xs = max(x, 1e-3)
-        rapid = c.A83 * th * (1.0 - math.exp(-c.A87 * v_a * v_a)) / xs
-        negative = c.A85 * math.exp(min(-c.A86 * x * th * 1e3, 200.0))  # theta_dot in rad/s
-        return rapid + c.A84 * v_a + negative
+def _phi_shortening(x, th, v_a, c):
+    """Eq. 5.9: A83 theta_dot (1 - e^{-A87 v^2}) / x + A84 v + A85 e^{-A86 x theta_dot}."""
+    xs = max(x, 1e-3)
+    rapid = c.A83 * th * (1.0 - math.exp(-c.A87 * v_a * v_a)) / xs
+    negative = c.A85 * math.exp(min(-c.A86 * x * th * 1e3, 200.0))  # theta_dot in rad/s here
+    return rapid + c.A84 * v_a + negative
+
+
+def _phi_lengthening(x, th, v_a, A95, A96, c):
+    """Eq. 5.10: A92 (th0 - th) x (1 - g) + A94 v - A95 g (th0 - th)/(A96 + th), g = e^{-A93 v^2}."""
     gate = math.exp(-min(c.A93 * v_a * v_a, 700.0))
     lag = c.A43 - th
-    A95, A96 = (c.A95_high, c.A96_high) if x > c.phi_split else (c.A95_low, c.A96_low)
     return c.A92 * lag * x * (1.0 - gate) + c.A94 * v_a - A95 * gate * lag / (A96 + th)
+
+
+def _smoothstep(u):
+    if u <= 0.0:
+        return 0.0
+    if u >= 1.0:
+        return 1.0
+    return u * u * (3.0 - 2.0 * u)
+
+
+def phi(x, th, v_a, c):
+    """phi [nm ms / rad] in reference-model units: Eq. 5.9 below x_bar_0, Eq. 5.10 above.
+
+    The branches, and the two (A95, A96) pairs of Eq. 5.10 at 9 nm, are blended over
+    PHI_BLEND nm. Switched abruptly they make dx_bar/dt discontinuous and the solver chatters
+    at the switch without advancing (seen in load clamps); see docs/thesis-decoding.md.
+    """
+    s = _smoothstep((x - c.x_0) / PHI_BLEND + 0.5)
+    short = _phi_shortening(x, th, v_a, c) if s < 1.0 else 0.0
+    if s <= 0.0:
+        return short
+    h = _smoothstep((x - c.phi_split) / PHI_BLEND + 0.5)
+    A95 = (1.0 - h) * c.A95_low + h * c.A95_high
+    A96 = (1.0 - h) * c.A96_low + h * c.A96_high
+    return (1.0 - s) * short + s * _phi_lengthening(x, th, v_a, A95, A96, c)
 
 
 class Rates(NamedTuple):
@@ -197,12 +226,8 @@ class Rates(NamedTuple):
     clipped: bool
 
 
-def derivatives(x, N, v_a, c, onset=True) -> Rates:
-    """dx_bar/dt (Eq. 5.6) and dN_s/dt (Eq. 4.3) at state (x_bar, N_s) and sliding velocity v_a.
-
-    ``onset`` applies the activation-onset reduction of G (Eq. 5.5); see docs/thesis-decoding.md
-    for why powerstroke applies it only while a fibre is being activated.
-    """
+def derivatives(x, N, v_a, c) -> Rates:
+    """dx_bar/dt (Eq. 5.6) and dN_s/dt (Eq. 4.3) at state (x_bar, N_s) and sliding velocity v_a."""
     a, s = c.x_scale, c.sc1
     x_ref = x / a
     v_ref, dth_ref = steady_velocity(x_ref, c)
@@ -218,10 +243,8 @@ def derivatives(x, N, v_a, c, onset=True) -> Rates:
     n = F_ref / (F_ref + G_ref) * c.n_scale if F_ref + G_ref > 0.0 else 0.0
     G_steady = s * G_ref * c.g_scale
     F = G_steady * n / (1.0 - n)
-    G = G_steady
-    if onset:
-        bracket = theta_ddot * (theta_dot - s * c.A43) * SI_BRACKET / (s * s)
-        G = G_steady / (1.0 + math.exp(min(c.A90 * (c.A91 - v_a * v_a / (s * s)), 700.0)) * bracket * bracket)
+    bracket = theta_ddot * (theta_dot - s * c.A43) * BRACKET_UNIT / (s * s)
+    G = G_steady / (1.0 + math.exp(min(c.A90 * (c.A91 - v_a * v_a / (s * s)), 700.0)) * bracket * bracket)
     N_dot = F * (c.Z - N) - G * N
     return Rates(x_dot, N_dot, theta_dot, F, G, D, clipped)
 

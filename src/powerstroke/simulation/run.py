@@ -57,8 +57,12 @@ def initial_state(c: Constants) -> np.ndarray:
     return y
 
 
-def simulate(protocol: Protocol, params: ParameterSet = THESIS, rtol: float = RTOL, atol: float = ATOL) -> SimulationResult:
-    """Integrate ``protocol`` step by step; returns states, outputs and solver statistics."""
+def simulate(protocol: Protocol, params: ParameterSet = THESIS, rtol: float = RTOL, atol: float = ATOL,
+             progress=None) -> SimulationResult:
+    """Integrate ``protocol`` step by step; returns states, outputs and solver statistics.
+
+    ``progress(done_ms, total_ms)``, if given, is called after every segment.
+    """
     started = time.perf_counter()
     c = build_constants(params, protocol.pca, protocol.atp_mM, protocol.sarcomere_length_um, protocol.temperature_C)
     floor = protocol.tension_floor * c.T0
@@ -86,7 +90,8 @@ def simulate(protocol: Protocol, params: ParameterSet = THESIS, rtol: float = RT
             stats["nfev"] += sol.nfev
             if sol.status < 0:
                 raise NumericalError(f"{seg.label}: the solver failed at t = {sol.t[-1]:.6g} ms ({sol.message})")
-            chunks.append(_outputs(sol.t, sol.y, mode, c, k, protocol))
+            keep = slice(1, None) if chunks and sol.t[0] <= chunks[-1]["t"][-1] else slice(None)
+            chunks.append(_outputs(sol.t[keep], sol.y[:, keep], mode, c, k, protocol))
             t, y = sol.t[-1], sol.y[:, -1].copy()
             if sol.status == 1:  # slack entry or exit
                 stats["events"] += 1
@@ -96,6 +101,8 @@ def simulate(protocol: Protocol, params: ParameterSet = THESIS, rtol: float = RT
                 t = np.nextafter(t, np.inf)
                 if stats["events"] > 10000:
                     raise NumericalError(f"{seg.label}: the fibre switches between slack and taut without end")
+        if progress is not None:
+            progress(seg.t1, segments[-1].t1)
     stats["D_clipped"] = counter[0]
     stats["wall_time_s"] = time.perf_counter() - started
     columns = {key: np.concatenate([ch[key] for ch in chunks]) for key in chunks[0]}
@@ -129,7 +136,7 @@ def _slack_event(mode: Mode, c: Constants, floor: float):
 def _outputs(t, Y, mode: Mode, c: Constants, index: int, protocol: Protocol) -> dict:
     n = t.size
     v = np.array([sliding_velocity(t[i], Y[:, i], mode, c) for i in range(n)])
-    rates = [derivatives(max(Y[X_BAR, i], 0.0), Y[N_S, i], v[i], c, mode.segment.activating) for i in range(n)]
+    rates = [derivatives(max(Y[X_BAR, i], 0.0), Y[N_S, i], v[i], c) for i in range(n)]
     T = c.k * Y[N_S] * Y[X_BAR] + c.A46 * v
     if mode.slack:
         T = np.full(n, protocol.tension_floor * c.T0)

@@ -21,7 +21,6 @@ class Segment:
     label: str
     step_index: int
     reset: bool = False  #: activation from rest at t0 (N_s = 0, x_bar = 0)
-    activating: bool = False  #: the activation-onset reduction of G (Eq. 5.5) applies
     velocity: float = 0.0  #: constant commanded velocity [nm/ms]
     quintic: tuple[float, float] | None = None  #: (amplitude nm, duration ms) from t0
     trace: tuple[np.ndarray, np.ndarray] | None = None  #: (time ms, length nm) from t0
@@ -67,8 +66,7 @@ def build_segments(protocol: Protocol, V_m: float, start_load: float = 1.0) -> l
     for i, step in enumerate(protocol.steps):
         label = f"step[{i + 1}] {step.kind}"
         if isinstance(step, (Activate, Hold)):
-            active = isinstance(step, Activate)
-            segments.append(Segment(t, t + step.duration, label, i, reset=active, activating=active,
+            segments.append(Segment(t, t + step.duration, label, i, reset=isinstance(step, Activate),
                                     max_step=min(1.0, step.duration)))
             t += step.duration
         elif isinstance(step, Ramp):

@@ -41,7 +41,7 @@ def sliding_velocity(t: float, y, mode: Mode, c: Constants) -> float:
 
 def rhs(t: float, y, mode: Mode, c: Constants, counter: list | None = None):
     v_a = sliding_velocity(t, y, mode, c)
-    r = derivatives(max(y[X_BAR], 0.0), y[N_S], v_a, c, mode.segment.activating)
+    r = derivatives(max(y[X_BAR], 0.0), y[N_S], v_a, c)
     if counter is not None:
         counter[0] += r.clipped
     dy = np.zeros(5)

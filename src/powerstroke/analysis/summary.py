@@ -1,0 +1,72 @@
+"""A per-step summary of a dynamic run: what a physiologist reads off each kind of step."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..protocols.schema import Activate, LengthStep, LoadClamp
+from .transients import final_value, oscillation, rise_time, t1_t2
+
+
+def summarize(result) -> dict:
+    """Summary of a SimulationResult: per protocol step, and the final state. Relative tension in T0."""
+    T = result.tension / result.T0
+    steps = []
+    for index, step in enumerate(result.protocol.steps):
+        seg = [s for s in result.segments if s.step_index == index]
+        start, end = seg[0].t0, seg[-1].t1
+        inside = (result.t >= start) & (result.t <= end)
+        entry = {"step": index + 1, "kind": step.kind, "start_ms": start, "end_ms": end,
+                 "final_tension_T0": _final(result.t[inside], T[inside])}
+        if isinstance(step, Activate):
+            entry["rise_time_90_ms"] = _safe(rise_time, result.t[inside], T[inside], 0.9, start)
+        elif isinstance(step, LengthStep):
+            d = t1_t2(result.t, T, result.x_bar, start, start + step.duration, result.x_bar_0, step.amplitude)
+            entry.update(amplitude_nm=step.amplitude, duration_ms=step.duration, T1_T0=d["T1"], T2_T0=d["T2"],
+                         phase2_ms=d["phase2_duration"], x_bar_returned=bool(d["returned"]))
+        elif isinstance(step, LoadClamp):
+            o = _safe(oscillation, result.t[inside], T[inside], start + step.ramp, default=None)
+            late = inside & (result.t >= end - 0.25 * (end - start))
+            entry.update(load_T0=step.load, final_velocity_um_s=float(np.mean(result.velocity[late])))
+            if o is not None:
+                entry.update(oscillation_persistent=bool(o["persistent"]), oscillation_ratio=o["amplitude"],
+                             settling_time_ms=o["settling_time"], period_ms=o["period"])
+        steps.append(_clean(entry))
+    return {
+        "protocol": result.protocol.name, "temperature_C": result.protocol.temperature_C,
+        "steps": steps,
+        "final": _clean({"tension_T0": float(T[-1]), "N_s": float(result.N_s[-1]), "x_bar_nm": float(result.x_bar[-1])}),
+        "solver": _clean(dict(result.stats)),
+    }
+
+
+def _final(t, y):
+    if t.size < 2 or t[-1] - t[0] <= 0:
+        return float(y[-1]) if y.size else math.nan
+    return _safe(final_value, t, y, 0.05 * (t[-1] - t[0]))
+
+
+def _safe(fn, *args, default=math.nan):
+    from ..errors import InputError
+
+    try:
+        return fn(*args)
+    except InputError:
+        return default
+
+
+def _clean(d: dict) -> dict:
+    """JSON-ready: numpy scalars to Python, NaN to None."""
+    out = {}
+    for k, v in d.items():
+        if isinstance(v, (np.floating, float)):
+            v = float(v)
+            v = None if math.isnan(v) else v
+        elif isinstance(v, np.integer):
+            v = int(v)
+        elif isinstance(v, np.bool_):
+            v = bool(v)
+        out[k] = v
+    return out
