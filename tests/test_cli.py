@@ -58,3 +58,45 @@ def test_console_script_runs_as_a_module():
     done = subprocess.run([sys.executable, "-m", "powerstroke", "steady", "--velocity", "0"],
                           capture_output=True, text=True, check=False)
     assert done.returncode == 0 and "tension" in done.stdout
+
+
+def test_run_writes_series_summary_and_figure(tmp_path):
+    import json
+
+    out = tmp_path / "run"
+    assert main(["run", "examples/protocols/step_release_0p2ms.toml", "--out", str(out)]) == 0
+    rows = list(csv.DictReader((out / "timeseries.csv").open()))
+    assert {"time [ms]", "tension [T0]", "N_s", "x_bar [nm]", "velocity [um/s]"} <= set(rows[0])
+    summary = json.loads((out / "summary.json").read_text())
+    step = summary["steps"][1]
+    assert step["kind"] == "length_step" and 0.2 < step["T1_T0"] < 0.35  # measured 0.27 for -4 nm / 0.2 ms
+    assert (out / "tension_length.png").read_bytes()[:4] == b"\x89PNG"
+    import pyarrow.parquet as pq
+
+    assert pq.read_table(out / "timeseries.parquet").num_rows == len(rows)
+
+
+@pytest.mark.parametrize(
+    "body, fragment",
+    [('[[step]]\nkind = "hold"\nduration = "-1 ms"\n', "step[1].duration: must be positive"),
+     ('[[step]]\nkind = "hold"\nduraton = "1 ms"\n', "step[1].duraton: unknown key"),
+     ('[[step]]\nkind = "length_step"\namplitude = "-4 um/s"\nduration = "0.2 ms"\n', "wrong dimension"),
+     ('[[step]]\nkind = "load_clamp"\nload = 3\nduration = "5 ms"\n', "step[1].load")],
+)
+def test_bad_protocol_is_refused_and_nothing_is_written(tmp_path, capsys, body, fragment):
+    path = tmp_path / "bad.toml"
+    path.write_text(body)
+    out = tmp_path / "out"
+    assert main(["run", str(path), "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert str(path) in err and fragment in err and err.count("\n") == 1
+    assert not out.exists()
+
+
+def test_steps_ladder_table(tmp_path):
+    out = tmp_path / "ladder.csv"
+    assert main(["steps", "--amplitude", "-2", "2", "--duration", "0.2", "--csv", str(out)]) == 0
+    rows = list(csv.DictReader(out.open()))
+    assert [float(r["amplitude [nm]"]) for r in rows] == [-2.0, 2.0]
+    assert all(0.85 <= float(r["T2/T0"]) <= 1.2 for r in rows)  # FHS: T2 near T0 for small steps
+    assert main(["steps", "--amplitude", "-2", "--duration", "9"]) == 2

@@ -8,10 +8,13 @@
 from .errors import InputError, NumericalError, ParameterError, PowerstrokeError
 from .model import Conditions, SteadyState, isometric_constants, steady_state
 from .parameters import THESIS, ParameterSet, thesis_parameters
+from .protocols import load_protocol
+from .simulation import SimulationResult, simulate
 
 __version__ = "0.1.0"
 
 __all__ = [
     "THESIS", "Conditions", "InputError", "NumericalError", "ParameterError", "ParameterSet",
-    "PowerstrokeError", "SteadyState", "isometric_constants", "steady_state", "thesis_parameters",
+    "PowerstrokeError", "SimulationResult", "SteadyState", "isometric_constants", "load_protocol", "simulate",
+    "steady_state", "thesis_parameters",
 ]

@@ -1,6 +1,6 @@
 """The dynamic model of chapter 5: N_s and x_bar in time (Eqs. 4.3, 5.3-5.10).
 
-Reading (docs/chapter5-prototype-findings.md, docs/thesis-decoding.md section 9):
+Reading (docs/chapter5-prototype-findings.md, docs/thesis-decoding.md section 8):
 
 * theta_dot follows x_bar through the power balance (Eq. 4.23) on its steady curve: for the
   current x_bar, v*(x_bar) is the steady velocity whose steady extension is x_bar (Eqs. 4.23,
@@ -27,6 +27,7 @@ from __future__ import annotations
 import math
 from typing import NamedTuple
 
+from .._jit import njit
 from ..errors import InputError
 from ..parameters import ParameterSet
 from .activation import atp_factor, atp_rate_factors, calcium_factor, overlap_bridges
@@ -96,15 +97,18 @@ class Constants(NamedTuple):
 
 # --- the steady curve of the reference model -------------------------------------------
 
+@njit
 def theta_ss(v, c):
     """Eqs. 4.25 / 4.42 [rad/ms]."""
     return c.A43 + c.A44 * v if v < c.A66 else c.A65 * (v - c.A66)
 
 
+@njit
 def _dtheta_ss(v, c):
     return c.A44 if v < c.A66 else c.A65
 
 
+@njit
 def _A42(v, c):
     """Eq. 4.41."""
     if v <= 0.0:
@@ -112,12 +116,14 @@ def _A42(v, c):
     return c.A42_0 * (c.A63 * v + 1.0) / (c.A64 * v + 1.0)
 
 
+@njit
 def _dA42(v, c):
     if v <= 0.0:
         return 0.0
     return c.A42_0 * (c.A63 - c.A64) / (c.A64 * v + 1.0) ** 2
 
 
+@njit
 def x_ss(v, c):
     """Steady x_bar of the reference model at velocity v (Eq. 4.23) [nm]."""
     th = theta_ss(v, c)
@@ -125,12 +131,14 @@ def x_ss(v, c):
     return _A42(v, c) * root / (c.A41 * c.l_cos * c.k_ref)
 
 
+@njit
 def dx_ss(v, c):
     th = theta_ss(v, c)
     root = math.sqrt(max(c.A41 * c.A41 - th * th, 1e-300))
     return (_dA42(v, c) * root - _A42(v, c) * th * _dtheta_ss(v, c) / root) / (c.A41 * c.l_cos * c.k_ref)
 
 
+@njit
 def steady_velocity(x, c):
     """v*(x_bar) of the reference model and theta' = d theta_dot / d x_bar at it.
 
@@ -163,6 +171,7 @@ def steady_velocity(x, c):
     return v, _dtheta_ss(v, c) / max(dx_ss(v, c), 1e-12)
 
 
+@njit
 def reference_F_G(v, c):
     """Eqs. 4.43-4.46 at the reference conditions [1/ms] (non-negative)."""
     if v <= c.A66:
@@ -176,6 +185,7 @@ def reference_F_G(v, c):
 
 # --- phi, Eqs. 5.9-5.10 ---------------------------------------------------------------
 
+@njit
 def _phi_shortening(x, th, v_a, c):
     """Eq. 5.9: A83 theta_dot (1 - e^{-A87 v^2}) / x + A84 v + A85 e^{-A86 x theta_dot}."""
     xs = max(x, 1e-3)
@@ -184,6 +194,7 @@ def _phi_shortening(x, th, v_a, c):
     return rapid + c.A84 * v_a + negative
 
 
+@njit
 def _phi_lengthening(x, th, v_a, A95, A96, c):
     """Eq. 5.10: A92 (th0 - th) x (1 - g) + A94 v - A95 g (th0 - th)/(A96 + th), g = e^{-A93 v^2}."""
     gate = math.exp(-min(c.A93 * v_a * v_a, 700.0))
@@ -191,6 +202,7 @@ def _phi_lengthening(x, th, v_a, A95, A96, c):
     return c.A92 * lag * x * (1.0 - gate) + c.A94 * v_a - A95 * gate * lag / (A96 + th)
 
 
+@njit
 def _smoothstep(u):
     if u <= 0.0:
         return 0.0
@@ -199,6 +211,7 @@ def _smoothstep(u):
     return u * u * (3.0 - 2.0 * u)
 
 
+@njit
 def phi(x, th, v_a, c):
     """phi [nm ms / rad] in reference-model units: Eq. 5.9 below x_bar_0, Eq. 5.10 above.
 
@@ -226,6 +239,7 @@ class Rates(NamedTuple):
     clipped: bool
 
 
+@njit
 def derivatives(x, N, v_a, c) -> Rates:
     """dx_bar/dt (Eq. 5.6) and dN_s/dt (Eq. 4.3) at state (x_bar, N_s) and sliding velocity v_a."""
     a, s = c.x_scale, c.sc1
@@ -249,6 +263,7 @@ def derivatives(x, N, v_a, c) -> Rates:
     return Rates(x_dot, N_dot, theta_dot, F, G, D, clipped)
 
 
+@njit
 def tension(x, N, v_a, c):
     """External tension k N_s x_bar + A46 v_a [pN] (Eq. 3.3 and the viscous term of Sec. 4.5.2)."""
     return c.k * N * x + c.A46 * v_a

@@ -69,7 +69,7 @@ def simulate(protocol: Protocol, params: ParameterSet = THESIS, rtol: float = RT
     y = initial_state(c)
     segments = build_segments(protocol, params.V_m, start_load=float(tension(y[X_BAR], y[N_S], 0.0, c) / c.T0))
     chunks, stats = [], {"nfev": 0, "events": 0, "slack_entries": 0, "D_clipped": 0, "segments": len(segments)}
-    counter = [0]
+    counter = [0, 0]  # clipped D, right-hand-side evaluations
     for k, seg in enumerate(segments):
         if seg.reset:
             y = np.zeros(5)
@@ -82,9 +82,10 @@ def simulate(protocol: Protocol, params: ParameterSet = THESIS, rtol: float = RT
         y[SLACK] = 0.0
         t = seg.t0
         slack = False
+        pinned = y[X_BAR] <= 0.0 and _free_x_dot(t, y, Mode(seg, False, floor), c) <= 0.0
         while t < seg.t1 - 1e-12:
-            mode = Mode(seg, slack, floor)
-            events = [] if seg.load_controlled else [_slack_event(mode, c, floor)]
+            mode = Mode(seg, slack, floor, pinned)
+            events = [_pin_event(mode, c)] + ([] if seg.load_controlled else [_slack_event(mode, c, floor)])
             sol = solve_ivp(rhs, (t, seg.t1), y, method="LSODA", args=(mode, c, counter), events=events,
                             rtol=rtol, atol=atol, max_step=seg.max_step)
             stats["nfev"] += sol.nfev
@@ -93,11 +94,16 @@ def simulate(protocol: Protocol, params: ParameterSet = THESIS, rtol: float = RT
             keep = slice(1, None) if chunks and sol.t[0] <= chunks[-1]["t"][-1] else slice(None)
             chunks.append(_outputs(sol.t[keep], sol.y[:, keep], mode, c, k, protocol))
             t, y = sol.t[-1], sol.y[:, -1].copy()
-            if sol.status == 1:  # slack entry or exit
+            if sol.status == 1:
                 stats["events"] += 1
-                slack = not slack
-                stats["slack_entries"] += slack
-                y[SLACK] = 0.0
+                if sol.t_events[0].size:  # x_bar reached 0, or is free to rise again
+                    pinned = not pinned
+                    if pinned:
+                        y[X_BAR] = 0.0
+                else:  # slack entry or exit
+                    slack = not slack
+                    stats["slack_entries"] += slack
+                    y[SLACK] = 0.0
                 t = np.nextafter(t, np.inf)
                 if stats["events"] > 10000:
                     raise NumericalError(f"{seg.label}: the fibre switches between slack and taut without end")
@@ -117,6 +123,24 @@ def _with_start_load(seg: Segment, start: float) -> Segment:
     from dataclasses import replace
 
     return replace(seg, load=(start, seg.load[1], seg.load[2]))
+
+
+def _free_x_dot(t, y, mode: Mode, c: Constants) -> float:
+    v = sliding_velocity(t, y, mode, c)
+    return derivatives(max(y[X_BAR], 0.0), y[N_S], v, c).x_dot
+
+
+def _pin_event(mode: Mode, c: Constants):
+    if mode.pinned:
+        def free_to_rise(t, y, *args):
+            return _free_x_dot(t, y, mode, c)
+        free_to_rise.terminal, free_to_rise.direction = True, 1
+        return free_to_rise
+
+    def reaches_zero(t, y, *args):
+        return y[X_BAR]
+    reaches_zero.terminal, reaches_zero.direction = True, -1
+    return reaches_zero
 
 
 def _slack_event(mode: Mode, c: Constants, floor: float):

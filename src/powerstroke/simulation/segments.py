@@ -94,7 +94,7 @@ def build_segments(protocol: Protocol, V_m: float, start_load: float = 1.0) -> l
             mass = mass_T0 * step.half_sarcomeres / G_ACCEL_NM_PER_MS2
             load = (max(step.load, protocol.tension_floor), step.ramp)
             segments.append(Segment(t, t + step.duration, label, i, load=(start_load, *load),
-                                    mass=mass, viscosity=step.viscosity / V_m, max_step=0.05))
+                                    mass=mass, viscosity=step.viscosity / V_m, max_step=0.2))
             t += step.duration
         else:  # pragma: no cover - the loader admits no other kind
             raise TypeError(step)

@@ -13,10 +13,12 @@ from typing import NamedTuple
 
 import numpy as np
 
+from ..errors import NumericalError
 from ..model.transient import Constants, derivatives, tension
 from .segments import Segment
 
 N_S, X_BAR, SLACK, V_A, LENGTH = range(5)
+MAX_EVALUATIONS = 2_000_000  #: per run; a run that needs more is stuck, not slow
 STATE_NAMES = ("N_s", "x_bar", "slack", "v_a", "length")
 
 
@@ -24,6 +26,7 @@ class Mode(NamedTuple):
     segment: Segment
     slack: bool
     floor: float  #: [pN]
+    pinned: bool = False  #: x_bar held at 0 (elastic elements do not go into compression)
 
 
 def sliding_velocity(t: float, y, mode: Mode, c: Constants) -> float:
@@ -44,9 +47,14 @@ def rhs(t: float, y, mode: Mode, c: Constants, counter: list | None = None):
     r = derivatives(max(y[X_BAR], 0.0), y[N_S], v_a, c)
     if counter is not None:
         counter[0] += r.clipped
+        counter[1] += 1
+        if counter[1] > MAX_EVALUATIONS:
+            raise NumericalError(f"{mode.segment.label}: the solver is not advancing near t = {t:.6g} ms "
+                                 f"({MAX_EVALUATIONS} evaluations); please report the protocol")
     dy = np.zeros(5)
     dy[N_S] = r.N_dot
-    dy[X_BAR] = r.x_dot
+    # Elastic elements do not go into compression: the thesis ignores negative extension (Sec. 5.1.2).
+    dy[X_BAR] = 0.0 if mode.pinned else r.x_dot
     dy[LENGTH] = v_a
     seg = mode.segment
     if seg.load_controlled and seg.mass > 0.0:

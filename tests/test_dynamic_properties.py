@@ -1,0 +1,43 @@
+"""Property test: any valid protocol runs to a finite, physical result (issue: >= 300 protocols)."""
+
+import numpy as np
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from powerstroke.protocols import protocol_from_dict
+from powerstroke.simulation import simulate
+
+ms = lambda lo, hi: st.floats(lo, hi).map(lambda x: f"{x:.4g} ms")  # noqa: E731
+
+length_step = st.fixed_dictionaries({
+    "kind": st.just("length_step"),
+    "amplitude": st.floats(-15.0, 8.0).filter(lambda a: abs(a) > 0.05).map(lambda a: f"{a:.3g} nm"),
+    "duration": ms(0.02, 2.0), "recovery": ms(1.0, 3.0)})
+ramp = st.fixed_dictionaries({
+    "kind": st.just("ramp"), "velocity": st.floats(-2.2, 4.0).map(lambda v: f"{v:.3g} um/s"), "duration": ms(1.0, 5.0)})
+hold = st.fixed_dictionaries({"kind": st.just("hold"), "duration": ms(0.5, 5.0)})
+activate = st.fixed_dictionaries({"kind": st.just("activate"), "duration": ms(2.0, 10.0)})
+load = st.fixed_dictionaries({
+    "kind": st.just("load_clamp"), "load": st.floats(0.0, 1.6), "ramp": ms(0.0, 3.0), "duration": ms(3.0, 8.0),
+    "mass": st.one_of(st.just("proportional"), st.floats(0.0, 0.2)),
+    "viscosity": st.floats(0.0, 0.05), "muscle_length": st.floats(2.0, 50.0).map(lambda x: f"{x:.3g} mm")})
+
+protocols = st.fixed_dictionaries({
+    "protocol": st.fixed_dictionaries({
+        "pca": st.floats(4.0, 7.0), "atp": st.floats(0.2, 10.0).map(lambda a: f"{a:.3g} mM"),
+        "temperature": st.floats(0.0, 10.0).map(lambda x: f"{x:.3g} degC"),
+        "sarcomere_length": st.floats(1.6, 3.2).map(lambda x: f"{x:.3g} um")}),
+    "step": st.lists(st.one_of(length_step, ramp, hold, activate, load), min_size=1, max_size=3),
+})
+
+
+@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(protocols)
+def test_any_valid_protocol_gives_a_finite_physical_result(data):
+    r = simulate(protocol_from_dict(data))
+    for name in ("tension", "N_s", "x_bar", "velocity", "F", "G", "length"):
+        assert np.all(np.isfinite(getattr(r, name))), name
+    Z = r.constants.Z
+    assert np.all(r.N_s >= -1e-6 * max(Z, 1.0)) and np.all(r.N_s <= Z * (1 + 1e-9) + 1e-9)
+    assert np.all(r.x_bar >= -1e-6)
+    assert np.all(np.diff(r.t) > 0)
