@@ -1,9 +1,16 @@
-"""Property test: any valid protocol runs to a finite, physical result (issue: >= 300 protocols)."""
+"""Property test: any valid protocol runs to a finite, physical result (issue: >= 300 protocols).
+
+Loads are drawn up to 1.5 times the fibre's own isometric force at the drawn pCa, [ATP] and
+length: beyond its yield (about 1.7, chapter 4) a fibre without passive elasticity is pulled
+apart, and powerstroke stops such a run with a NumericalError (tested separately below).
+"""
 
 import numpy as np
+import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from powerstroke import NumericalError, THESIS, steady_state
 from powerstroke.protocols import protocol_from_dict
 from powerstroke.simulation import simulate
 
@@ -34,6 +41,12 @@ protocols = st.fixed_dictionaries({
 @settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(protocols)
 def test_any_valid_protocol_gives_a_finite_physical_result(data):
+    protocol = protocol_from_dict(data)
+    capacity = steady_state([0.0], pca=protocol.pca, atp_mM=protocol.atp_mM,
+                            sarcomere_length_um=protocol.sarcomere_length_um).tension[0] / THESIS.T0
+    for step in data["step"]:
+        if step["kind"] == "load_clamp":
+            step["load"] = step["load"] / 1.6 * 1.5 * capacity
     r = simulate(protocol_from_dict(data))
     for name in ("tension", "N_s", "x_bar", "velocity", "F", "G", "length"):
         assert np.all(np.isfinite(getattr(r, name))), name
@@ -41,3 +54,12 @@ def test_any_valid_protocol_gives_a_finite_physical_result(data):
     assert np.all(r.N_s >= -1e-6 * max(Z, 1.0)) and np.all(r.N_s <= Z * (1 + 1e-9) + 1e-9)
     assert np.all(r.x_bar >= -1e-6)
     assert np.all(np.diff(r.t) > 0)
+
+
+def test_an_overload_at_weak_activation_stops_with_a_clear_error():
+    """At pCa 6.5 the fibre holds 0.13 T0 (Eq. 4.12); a 1.6 T0 load pulls it apart (no passive element)."""
+    protocol = protocol_from_dict({"protocol": {"pca": 6.5}, "step": [
+        {"kind": "hold", "duration": "1 ms"},
+        {"kind": "load_clamp", "load": 1.6, "mass": 0.0, "duration": "20 ms", "muscle_length": "10 mm"}]})
+    with pytest.raises(NumericalError, match="exceeds what it can hold"):
+        simulate(protocol)

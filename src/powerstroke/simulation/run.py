@@ -13,9 +13,10 @@ from ..model.transient import Constants, build_constants, derivatives, reference
 from ..parameters import THESIS, ParameterSet
 from ..protocols.schema import Protocol
 from .segments import Segment, build_segments
-from .system import LENGTH, N_S, SLACK, V_A, X_BAR, Mode, rhs, sliding_velocity
+from .system import LENGTH, MASSLESS, N_S, SLACK, V_A, X_BAR, Mode, rhs, sliding_velocity
 
 RTOL, ATOL = 1e-8, 1e-10
+RUNAWAY_SPEED = 50.0  #: [nm/ms] stretch faster than this in a load clamp: the fibre is lost (no passive element)
 
 
 @dataclass(frozen=True)
@@ -77,7 +78,7 @@ def simulate(protocol: Protocol, params: ParameterSet = THESIS, rtol: float = RT
             # The load starts from the tension the fibre holds when the clamp begins.
             seg = _with_start_load(seg, float(tension(y[X_BAR], y[N_S], y[V_A], c) / c.T0))
             segments[k] = seg
-            if seg.mass == 0.0:
+            if seg.mass <= MASSLESS:
                 y[V_A] = sliding_velocity(seg.t0, y, Mode(seg, False, floor), c)
         y[SLACK] = 0.0
         t = seg.t0
@@ -85,17 +86,20 @@ def simulate(protocol: Protocol, params: ParameterSet = THESIS, rtol: float = RT
         pinned = y[X_BAR] <= 0.0 and _free_x_dot(t, y, Mode(seg, False, floor), c) <= 0.0
         while t < seg.t1 - 1e-12:
             mode = Mode(seg, slack, floor, pinned)
-            events = [_pin_event(mode, c)] + ([] if seg.load_controlled else [_slack_event(mode, c, floor)])
+            if seg.load_controlled and sliding_velocity(t, y, mode, c) > RUNAWAY_SPEED:
+                raise _runaway(seg, t)
+            events = [_pin_event(mode, c), _runaway_event(mode, c) if seg.load_controlled else _slack_event(mode, c, floor)]
             sol = solve_ivp(rhs, (t, seg.t1), y, method="LSODA", args=(mode, c, counter), events=events,
                             rtol=rtol, atol=atol, max_step=seg.max_step)
             stats["nfev"] += sol.nfev
             if sol.status < 0:
                 raise NumericalError(f"{seg.label}: the solver failed at t = {sol.t[-1]:.6g} ms ({sol.message})")
-            keep = slice(1, None) if chunks and sol.t[0] <= chunks[-1]["t"][-1] else slice(None)
-            chunks.append(_outputs(sol.t[keep], sol.y[:, keep], mode, c, k, protocol))
+            chunks.append(_outputs(sol.t, sol.y, mode, c, k, protocol))
             t, y = sol.t[-1], sol.y[:, -1].copy()
             if sol.status == 1:
                 stats["events"] += 1
+                if seg.load_controlled and sol.t_events[1].size:
+                    raise _runaway(seg, t)
                 if sol.t_events[0].size:  # x_bar reached 0, or is free to rise again
                     pinned = not pinned
                     if pinned:
@@ -112,6 +116,10 @@ def simulate(protocol: Protocol, params: ParameterSet = THESIS, rtol: float = RT
     stats["D_clipped"] = counter[0]
     stats["wall_time_s"] = time.perf_counter() - started
     columns = {key: np.concatenate([ch[key] for ch in chunks]) for key in chunks[0]}
+    # Segments and events restart the solver at the point where the last piece ended: keep one sample per time.
+    t_all = columns["t"]
+    keep = np.concatenate([[True], t_all[1:] > np.maximum.accumulate(t_all)[:-1]])
+    columns = {key: values[keep] for key, values in columns.items()}
     for key in ("tension", "N_s", "x_bar"):
         if not np.all(np.isfinite(columns[key])):
             raise NumericalError(f"the run produced a non-finite {key}; please report the protocol")
@@ -128,6 +136,20 @@ def _with_start_load(seg: Segment, start: float) -> Segment:
 def _free_x_dot(t, y, mode: Mode, c: Constants) -> float:
     v = sliding_velocity(t, y, mode, c)
     return derivatives(max(y[X_BAR], 0.0), y[N_S], v, c).x_dot
+
+
+def _runaway(seg: Segment, t: float) -> NumericalError:
+    return NumericalError(
+        f"{seg.label}: the fibre is stretched faster than {RUNAWAY_SPEED:g} um/s per half-sarcomere at "
+        f"t = {t:.6g} ms; the load ({seg.load[1]:g} T0) exceeds what it can hold at this activation"
+    )
+
+
+def _runaway_event(mode: Mode, c: Constants):
+    def too_fast(t, y, *args):  # stretch only: fast shortening is the elastic recoil of a quick release
+        return sliding_velocity(t, y, mode, c) - RUNAWAY_SPEED
+    too_fast.terminal, too_fast.direction = True, 1
+    return too_fast
 
 
 def _pin_event(mode: Mode, c: Constants):

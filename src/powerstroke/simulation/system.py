@@ -29,10 +29,13 @@ class Mode(NamedTuple):
     pinned: bool = False  #: x_bar held at 0 (elastic elements do not go into compression)
 
 
+MASSLESS = 1e-9  #: [T0 ms^2/nm] lighter than this the apparatus is treated as massless
+
+
 def sliding_velocity(t: float, y, mode: Mode, c: Constants) -> float:
     seg = mode.segment
     if seg.load_controlled:
-        if seg.mass > 0.0:
+        if seg.mass > MASSLESS:
             return y[V_A]
         # Massless load: tension balances the load, (k N x + A46 v)/T0 + c v = L.
         load = seg.external_load(t)
@@ -57,7 +60,7 @@ def rhs(t: float, y, mode: Mode, c: Constants, counter: list | None = None):
     dy[X_BAR] = 0.0 if mode.pinned else r.x_dot
     dy[LENGTH] = v_a
     seg = mode.segment
-    if seg.load_controlled and seg.mass > 0.0:
+    if seg.load_controlled and seg.mass > MASSLESS:
         net = (seg.external_load(t) - tension(y[X_BAR], y[N_S], v_a, c) / c.T0) - seg.viscosity * v_a
         dy[V_A] = net / seg.mass
     elif mode.slack:
