@@ -68,7 +68,7 @@ def simulate(protocol: Protocol, params: ParameterSet = THESIS, rtol: float = RT
     c = build_constants(params, protocol.pca, protocol.atp_mM, protocol.sarcomere_length_um, protocol.temperature_C)
     floor = protocol.tension_floor * c.T0
     y = initial_state(c)
-    segments = build_segments(protocol, params.V_m, start_load=float(tension(y[X_BAR], y[N_S], 0.0, c) / c.T0))
+    segments = build_segments(protocol, params.V_m)
     chunks, stats = [], {"nfev": 0, "events": 0, "slack_entries": 0, "D_clipped": 0, "segments": len(segments)}
     counter = [0, 0]  # clipped D, right-hand-side evaluations
     for k, seg in enumerate(segments):
@@ -76,41 +76,10 @@ def simulate(protocol: Protocol, params: ParameterSet = THESIS, rtol: float = RT
             y = np.zeros(5)
         if seg.load_controlled:
             # The load starts from the tension the fibre holds when the clamp begins.
-            seg = _with_start_load(seg, float(tension(y[X_BAR], y[N_S], y[V_A], c) / c.T0))
-            segments[k] = seg
+            seg = segments[k] = _with_start_load(seg, float(tension(y[X_BAR], y[N_S], y[V_A], c) / c.T0))
             if seg.mass <= MASSLESS:
                 y[V_A] = sliding_velocity(seg.t0, y, Mode(seg, False, floor), c)
-        y[SLACK] = 0.0
-        t = seg.t0
-        slack = False
-        pinned = y[X_BAR] <= 0.0 and _free_x_dot(t, y, Mode(seg, False, floor), c) <= 0.0
-        while t < seg.t1 - 1e-12:
-            mode = Mode(seg, slack, floor, pinned)
-            if seg.load_controlled and sliding_velocity(t, y, mode, c) > RUNAWAY_SPEED:
-                raise _runaway(seg, t)
-            events = [_pin_event(mode, c), _runaway_event(mode, c) if seg.load_controlled else _slack_event(mode, c, floor)]
-            sol = solve_ivp(rhs, (t, seg.t1), y, method="LSODA", args=(mode, c, counter), events=events,
-                            rtol=rtol, atol=atol, max_step=seg.max_step)
-            stats["nfev"] += sol.nfev
-            if sol.status < 0:
-                raise NumericalError(f"{seg.label}: the solver failed at t = {sol.t[-1]:.6g} ms ({sol.message})")
-            chunks.append(_outputs(sol.t, sol.y, mode, c, k, protocol))
-            t, y = sol.t[-1], sol.y[:, -1].copy()
-            if sol.status == 1:
-                stats["events"] += 1
-                if seg.load_controlled and sol.t_events[1].size:
-                    raise _runaway(seg, t)
-                if sol.t_events[0].size:  # x_bar reached 0, or is free to rise again
-                    pinned = not pinned
-                    if pinned:
-                        y[X_BAR] = 0.0
-                else:  # slack entry or exit
-                    slack = not slack
-                    stats["slack_entries"] += slack
-                    y[SLACK] = 0.0
-                t = np.nextafter(t, np.inf)
-                if stats["events"] > 10000:
-                    raise NumericalError(f"{seg.label}: the fibre switches between slack and taut without end")
+        y = _integrate_segment(seg, y, c, floor, (rtol, atol), counter, stats, chunks, protocol)
         if progress is not None:
             progress(seg.t1, segments[-1].t1)
     stats["D_clipped"] = counter[0]
@@ -125,6 +94,43 @@ def simulate(protocol: Protocol, params: ParameterSet = THESIS, rtol: float = RT
             raise NumericalError(f"the run produced a non-finite {key}; please report the protocol")
     return SimulationResult(**columns, segments=tuple(segments), constants=c, params=params,
                             protocol=protocol, stats=stats)
+
+
+def _integrate_segment(seg, y, c, floor, tolerances, counter, stats, chunks, protocol):
+    """One segment, restarted at every event (slack entry/exit, x_bar pinned/freed). Returns the end state."""
+    rtol, atol = tolerances
+    y = y.copy()
+    y[SLACK] = 0.0
+    t, slack = seg.t0, False
+    pinned = y[X_BAR] <= 0.0 and _free_x_dot(t, y, Mode(seg, False, floor), c) <= 0.0
+    while t < seg.t1 - 1e-12:
+        mode = Mode(seg, slack, floor, pinned)
+        if seg.load_controlled and sliding_velocity(t, y, mode, c) > RUNAWAY_SPEED:
+            raise _runaway(seg, t)
+        second = _runaway_event(mode, c) if seg.load_controlled else _slack_event(mode, c, floor)
+        sol = solve_ivp(rhs, (t, seg.t1), y, method="LSODA", args=(mode, c, counter),
+                        events=[_pin_event(mode, c), second], rtol=rtol, atol=atol, max_step=seg.max_step)
+        stats["nfev"] += sol.nfev
+        if sol.status < 0:
+            raise NumericalError(f"{seg.label}: the solver failed at t = {sol.t[-1]:.6g} ms ({sol.message})")
+        chunks.append(_outputs(sol.t, sol.y, mode, c, protocol))
+        t, y = sol.t[-1], sol.y[:, -1].copy()
+        if sol.status != 1:
+            continue
+        stats["events"] += 1
+        if stats["events"] > 10000:
+            raise NumericalError(f"{seg.label}: the fibre switches between slack and taut without end")
+        if sol.t_events[0].size:  # x_bar reached 0, or is free to rise again
+            pinned = not pinned
+            y[X_BAR] = 0.0 if pinned else y[X_BAR]
+        elif seg.load_controlled:
+            raise _runaway(seg, t)
+        else:  # slack entry or exit
+            slack = not slack
+            stats["slack_entries"] += slack
+            y[SLACK] = 0.0
+        t = np.nextafter(t, np.inf)
+    return y
 
 
 def _with_start_load(seg: Segment, start: float) -> Segment:
@@ -179,7 +185,7 @@ def _slack_event(mode: Mode, c: Constants, floor: float):
     return reaches_floor
 
 
-def _outputs(t, Y, mode: Mode, c: Constants, index: int, protocol: Protocol) -> dict:
+def _outputs(t, Y, mode: Mode, c: Constants, protocol: Protocol) -> dict:
     n = t.size
     v = np.array([sliding_velocity(t[i], Y[:, i], mode, c) for i in range(n)])
     rates = [derivatives(max(Y[X_BAR, i], 0.0), Y[N_S, i], v[i], c) for i in range(n)]

@@ -59,8 +59,12 @@ class Segment:
         return start + (end - start) * (t - self.t0) / ramp
 
 
-def build_segments(protocol: Protocol, V_m: float, start_load: float = 1.0) -> list[Segment]:
-    """Split a protocol into segments at every point where its input is not smooth."""
+def build_segments(protocol: Protocol, V_m: float) -> list[Segment]:
+    """Split a protocol into segments at every point where its input is not smooth.
+
+    A load clamp's starting load is the tension the fibre holds when it begins; the runner
+    fills it in (here it is NaN).
+    """
     segments: list[Segment] = []
     t = 0.0
     for i, step in enumerate(protocol.steps):
@@ -93,7 +97,7 @@ def build_segments(protocol: Protocol, V_m: float, start_load: float = 1.0) -> l
             # and a mass whose weight is mass_T0 T0 has m / T0 = mass_T0 / g.
             mass = mass_T0 * step.half_sarcomeres / G_ACCEL_NM_PER_MS2
             load = (max(step.load, protocol.tension_floor), step.ramp)
-            segments.append(Segment(t, t + step.duration, label, i, load=(start_load, *load),
+            segments.append(Segment(t, t + step.duration, label, i, load=(float("nan"), *load),
                                     mass=mass, viscosity=step.viscosity / V_m, max_step=0.2))
             t += step.duration
         else:  # pragma: no cover - the loader admits no other kind
