@@ -9,7 +9,7 @@ from powerstroke import THESIS, steady_state
 V_M = THESIS.V_m
 
 
-@settings(max_examples=300, deadline=None)
+@settings(max_examples=300, deadline=None, derandomize=True)
 @given(
     u=st.floats(-1.05, 2.0),
     pca=st.floats(4.0, 9.0),

@@ -64,9 +64,9 @@ class _Reader:
         if not math.isfinite(value):
             self.fail(label, "must be finite")
         if positive and value <= 0:
-            self.fail(label, f"must be positive, got {table[key]!r}")
+            self.fail(label, f"must be positive, got {_show(table[key])}")
         if bounds is not None and not bounds[0] <= value <= bounds[1]:
-            self.fail(label, f"{table[key]!r} is outside the allowed range [{bounds[0]:g}, {bounds[1]:g}] {unit}")
+            self.fail(label, f"{_show(table[key])} is outside the allowed range [{bounds[0]:g}, {bounds[1]:g}] {unit}".rstrip())
         return value
 
     def no_unknown(self, table: dict, allowed: set[str], where: str):
@@ -74,6 +74,10 @@ class _Reader:
             if key not in allowed:
                 self.fail(f"{where}.{key}" if where else key,
                           f"unknown key; allowed: {', '.join(sorted(allowed))}")
+
+
+def _show(value) -> str:
+    return repr(value) if isinstance(value, str) else f"{value:g}"
 
 
 def load_protocol(path: str | Path) -> Protocol:

@@ -105,7 +105,7 @@ def _integrate_segment(seg, y, c, floor, tolerances, counter, stats, chunks, pro
     pinned = y[X_BAR] <= 0.0 and _free_x_dot(t, y, Mode(seg, False, floor), c) <= 0.0
     while t < seg.t1 - 1e-12:
         mode = Mode(seg, slack, floor, pinned)
-        if seg.load_controlled and sliding_velocity(t, y, mode, c) > RUNAWAY_SPEED:
+        if seg.load_controlled and _overloaded(t, y, mode, c) > 0.0:
             raise _runaway(seg, t)
         second = _runaway_event(mode, c) if seg.load_controlled else _slack_event(mode, c, floor)
         sol = solve_ivp(rhs, (t, seg.t1), y, method="LSODA", args=(mode, c, counter),
@@ -146,16 +146,25 @@ def _free_x_dot(t, y, mode: Mode, c: Constants) -> float:
 
 def _runaway(seg: Segment, t: float) -> NumericalError:
     return NumericalError(
-        f"{seg.label}: the fibre is stretched faster than {RUNAWAY_SPEED:g} um/s per half-sarcomere at "
-        f"t = {t:.6g} ms; the load ({seg.load[1]:g} T0) exceeds what it can hold at this activation"
+        f"{seg.label}: at t = {t:.6g} ms the fibre is stretched faster than {RUNAWAY_SPEED:g} um/s per "
+        f"half-sarcomere beyond its yield; the load ({seg.load[1]:g} T0) exceeds what it can hold at this activation"
     )
 
 
+def _overloaded(t, y, mode: Mode, c: Constants) -> float:
+    """Positive once the fibre is stretched fast (stretch only: fast shortening is the elastic recoil
+    of a quick release) with its elements beyond the highest steady extension, where no steady
+    state can hold the load."""
+    speed = sliding_velocity(t, y, mode, c) - RUNAWAY_SPEED
+    beyond = y[X_BAR] - c.x_peak * c.x_scale
+    return min(speed, beyond)
+
+
 def _runaway_event(mode: Mode, c: Constants):
-    def too_fast(t, y, *args):  # stretch only: fast shortening is the elastic recoil of a quick release
-        return sliding_velocity(t, y, mode, c) - RUNAWAY_SPEED
-    too_fast.terminal, too_fast.direction = True, 1
-    return too_fast
+    def overloaded(t, y, *args):
+        return _overloaded(t, y, mode, c)
+    overloaded.terminal, overloaded.direction = True, 1
+    return overloaded
 
 
 def _pin_event(mode: Mode, c: Constants):
