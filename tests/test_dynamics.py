@@ -159,3 +159,17 @@ def test_warmer_fibre_recovers_faster_with_larger_T2():
     warm, r_warm = step_response(-4.0, temperature="8.1 degC")
     assert warm["T2"] > cold["T2"] and warm["phase2_duration"] < cold["phase2_duration"]
     assert r_warm.tension[0] / r_cold.tension[0] == pytest.approx(THESIS.Sc2, rel=1e-6)  # Sc2 = 1.5
+
+
+def test_length_trace_is_followed_exactly():
+    """A length_trace step moves the half-sarcomere along the CSV's piecewise-linear length (to 1e-6 nm,
+    the solver's atol on length) while the fibre stays taut."""
+    from powerstroke import load_protocol
+
+    protocol = load_protocol("examples/protocols/length_trace.toml")
+    r = simulate(protocol)
+    trace = protocol.steps[-1]
+    start = r.segments[-1].t1 - trace.duration
+    inside = (r.t >= start) & ~r.slack
+    expected = np.interp(r.t[inside] - start, trace.time, trace.length)
+    assert np.max(np.abs((r.length[inside] - r.length[inside][0]) - expected)) < 1e-6

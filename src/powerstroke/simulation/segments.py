@@ -6,7 +6,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..protocols.profiles import quintic_displacement, quintic_velocity
+from ..protocols.profiles import quintic_velocity
 from ..protocols.schema import Activate, Hold, LengthStep, LengthTrace, LoadClamp, Protocol, Ramp
 
 G_ACCEL_NM_PER_MS2 = 9.81e3  #: gravity, 9.81 m/s^2 = 9810 nm/ms^2
@@ -23,7 +23,6 @@ class Segment:
     reset: bool = False  #: activation from rest at t0 (N_s = 0, x_bar = 0)
     velocity: float = 0.0  #: constant commanded velocity [nm/ms]
     quintic: tuple[float, float] | None = None  #: (amplitude nm, duration ms) from t0
-    trace: tuple[np.ndarray, np.ndarray] | None = None  #: (time ms, length nm) from t0
     load: tuple[float, float, float] | None = None  #: (start, end [T0], ramp ms)
     mass: float = 0.0  #: effective mass per half-sarcomere velocity [T0 ms^2/nm]
     viscosity: float = 0.0  #: [T0 ms/nm]
@@ -34,23 +33,9 @@ class Segment:
         return self.load is not None
 
     def commanded_velocity(self, t: float) -> float:
-        tau = t - self.t0
         if self.quintic is not None:
-            return quintic_velocity(tau, *self.quintic)
-        if self.trace is not None:
-            times, lengths = self.trace
-            i = int(np.clip(np.searchsorted(times, tau, side="right") - 1, 0, len(times) - 2))
-            return float((lengths[i + 1] - lengths[i]) / (times[i + 1] - times[i]))
+            return quintic_velocity(t - self.t0, *self.quintic)
         return self.velocity
-
-    def commanded_length(self, t: float) -> float:
-        """Commanded length change since t0 [nm]."""
-        tau = t - self.t0
-        if self.quintic is not None:
-            return quintic_displacement(tau, *self.quintic)
-        if self.trace is not None:
-            return float(np.interp(tau, *self.trace))
-        return self.velocity * tau
 
     def external_load(self, t: float) -> float:
         start, end, ramp = self.load
@@ -86,9 +71,9 @@ def build_segments(protocol: Protocol, V_m: float) -> list[Segment]:
         elif isinstance(step, LengthTrace):
             times, lengths = np.asarray(step.time), np.asarray(step.length)
             fine = float(np.min(np.diff(times)))
-            for j in range(len(times) - 1):  # piecewise linear: one segment per piece
-                piece = (times[j:j + 2] - times[j], lengths[j:j + 2] - lengths[j])
-                segments.append(Segment(t + times[j], t + times[j + 1], label, i, trace=piece,
+            slopes = np.diff(lengths) / np.diff(times)
+            for j, slope in enumerate(slopes):  # piecewise linear: one constant-velocity segment per piece
+                segments.append(Segment(t + times[j], t + times[j + 1], label, i, velocity=float(slope),
                                         max_step=min(0.5, fine)))
             t += step.duration
         elif isinstance(step, LoadClamp):
