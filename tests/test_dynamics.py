@@ -173,3 +173,18 @@ def test_length_trace_is_followed_exactly():
     inside = (r.t >= start) & ~r.slack
     expected = np.interp(r.t[inside] - start, trace.time, trace.length)
     assert np.max(np.abs((r.length[inside] - r.length[inside][0]) - expected)) < 1e-6
+
+
+@pytest.mark.parametrize("steps", [
+    [{"kind": "activate", "duration": "300 ms"}],
+    [{"kind": "hold", "duration": "1 ms"}, {"kind": "length_step", "amplitude": "-10 nm", "duration": "0.2 ms"}],
+    [{"kind": "hold", "duration": "1 ms"}, {"kind": "length_step", "amplitude": "3 nm", "duration": "1 ms"}],
+    [{"kind": "ramp", "velocity": "-1 um/s", "duration": "50 ms"}],
+], ids=["tetanus", "release to the floor", "stretch", "ramp"])
+def test_compiled_integrator_agrees_with_lsoda(steps):
+    """The numba Dormand-Prince engine and scipy's LSODA integrate the same system: tension agrees
+    within 1e-3 T0 at every sample (measured < 1e-4), slack events included."""
+    protocol = protocol_from_dict({"step": steps})
+    fast, slow = simulate(protocol), simulate(protocol, engine="lsoda")
+    assert np.max(np.abs(fast.tension - np.interp(fast.t, slow.t, slow.tension))) / THESIS.T0 < 1e-3
+    assert fast.stats["slack_entries"] == slow.stats["slack_entries"]

@@ -15,7 +15,7 @@ HOLD_BEFORE_MS = 1.0  #: isometric hold before each step (the run starts in the 
 
 
 def step_ladder(amplitudes_nm, duration_ms: float, recovery_ms: float = 40.0, temperature_C: float | None = None,
-                params: ParameterSet = THESIS) -> tuple[list[str], np.ndarray]:
+                params: ParameterSet = THESIS, engine: str = "compiled") -> tuple[list[str], np.ndarray]:
     """T1, T2 and phase-2 duration for each step amplitude (Sec. 5.2 definitions), one row per step."""
     lo, hi = LENGTH_STEP_DURATION_MS
     if not lo <= duration_ms <= hi:
@@ -31,7 +31,7 @@ def step_ladder(amplitudes_nm, duration_ms: float, recovery_ms: float = 40.0, te
             raise InputError(f"--amplitude {amplitude:g} nm: allowed are non-zero steps up to {MAX_STEP_AMPLITUDE_NM:g} nm")
         protocol = Protocol(steps=(Hold(HOLD_BEFORE_MS), LengthStep(amplitude, duration_ms, recovery_ms)),
                             name=f"{amplitude:g} nm in {duration_ms:g} ms", temperature_C=temperature)
-        r = simulate(protocol, params)
+        r = simulate(protocol, params, engine=engine)
         T0_here = r.tension[0]  # isometric tension at this temperature
         d = t1_t2(r.t, r.tension / T0_here, r.x_bar, HOLD_BEFORE_MS, HOLD_BEFORE_MS + duration_ms, r.x_bar_0, amplitude)
         rows.append([amplitude, duration_ms, d["T1"], d["T2"], d["phase2_duration"], float(r.stats["slack_entries"] > 0)])

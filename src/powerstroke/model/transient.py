@@ -25,6 +25,7 @@ code runs under numba. Units: nm, ms, pN, rad.
 from __future__ import annotations
 
 import math
+from functools import lru_cache
 from typing import NamedTuple
 
 from .._jit import njit
@@ -285,6 +286,7 @@ def temperature_scales(p: ParameterSet, temperature_C: float) -> tuple[float, fl
     return sc1, sc2 / k_factor, k_factor
 
 
+@lru_cache(maxsize=256)
 def build_constants(p: ParameterSet, pca=4.5, atp_mM=5.0, sarcomere_length_um=2.1, temperature_C=None) -> Constants:
     iso = isometric_constants(p)
     if temperature_C is None:
@@ -312,6 +314,7 @@ def build_constants(p: ParameterSet, pca=4.5, atp_mM=5.0, sarcomere_length_um=2.
     return c
 
 
+@njit
 def _peak_stretch_rate(c: Constants) -> float:
     """The stretch rate beyond which the steady x_bar falls again (no steady state above it)."""
     lo, hi = c.A66 * 1.0001, 100.0
@@ -326,6 +329,7 @@ def _peak_stretch_rate(c: Constants) -> float:
     return lo
 
 
+@njit
 def _max_reference_fraction(c: Constants) -> float:
     best = 0.0
     v = c.v_low

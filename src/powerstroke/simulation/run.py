@@ -59,11 +59,15 @@ def initial_state(c: Constants) -> np.ndarray:
 
 
 def simulate(protocol: Protocol, params: ParameterSet = THESIS, rtol: float = RTOL, atol: float = ATOL,
-             progress=None) -> SimulationResult:
+             progress=None, engine: str = "compiled") -> SimulationResult:
     """Integrate ``protocol`` step by step; returns states, outputs and solver statistics.
 
+    ``engine``: "compiled" integrates length-controlled segments with the numba Dormand-Prince
+    integrator (load clamps always use LSODA); "lsoda" uses scipy's LSODA throughout.
     ``progress(done_ms, total_ms)``, if given, is called after every segment.
     """
+    if engine not in ("compiled", "lsoda"):
+        raise ValueError(f"engine must be 'compiled' or 'lsoda', got {engine!r}")
     started = time.perf_counter()
     c = build_constants(params, protocol.pca, protocol.atp_mM, protocol.sarcomere_length_um, protocol.temperature_C)
     floor = protocol.tension_floor * c.T0
@@ -79,7 +83,10 @@ def simulate(protocol: Protocol, params: ParameterSet = THESIS, rtol: float = RT
             seg = segments[k] = _with_start_load(seg, float(tension(y[X_BAR], y[N_S], y[V_A], c) / c.T0))
             if seg.mass <= MASSLESS:
                 y[V_A] = sliding_velocity(seg.t0, y, Mode(seg, False, floor), c)
-        y = _integrate_segment(seg, y, c, floor, (rtol, atol), counter, stats, chunks, protocol)
+        if engine == "compiled" and not seg.load_controlled:
+            y = _integrate_compiled(seg, y, c, floor, (rtol, atol), counter, stats, chunks)
+        else:
+            y = _integrate_segment(seg, y, c, floor, (rtol, atol), counter, stats, chunks, protocol)
         if progress is not None:
             progress(seg.t1, segments[-1].t1)
     stats["D_clipped"] = counter[0]
@@ -94,6 +101,33 @@ def simulate(protocol: Protocol, params: ParameterSet = THESIS, rtol: float = RT
             raise NumericalError(f"the run produced a non-finite {key}; please report the protocol")
     return SimulationResult(**columns, segments=tuple(segments), constants=c, params=params,
                             protocol=protocol, stats=stats)
+
+
+def _integrate_compiled(seg, y, c, floor, tolerances, counter, stats, chunks):
+    """One length-controlled segment with the compiled integrator (simulation/compiled.py)."""
+    from .compiled import integrate_length, outputs
+
+    kind, amplitude, duration = (1.0, *seg.quintic) if seg.quintic is not None else (0.0, 0.0, 1.0)
+    spec = np.array([seg.t0, seg.t1, kind, seg.velocity, amplitude, duration])
+    y = y.copy()
+    y[SLACK] = 0.0
+    pinned = bool(y[X_BAR] <= 0.0 and _free_x_dot(seg.t0, y, Mode(seg, False, floor), c) <= 0.0)
+    try:
+        T, Y, S, steps, events, clipped, entries, _, _ = integrate_length(
+            spec, y, c, floor, c.A46, tolerances[0], tolerances[1], seg.max_step, False, pinned, 2_000_000)
+    except RuntimeError:
+        raise NumericalError(f"{seg.label}: the compiled integrator is not advancing; please report the protocol") from None
+    out = outputs(T, Y, S, spec, c, floor, c.A46)
+    stats["nfev"] += 7 * steps
+    stats["events"] += events
+    stats["slack_entries"] += entries
+    counter[0] += clipped
+    chunks.append({
+        "t": T, "N_s": Y[:, N_S].copy(), "x_bar": Y[:, X_BAR].copy(), "length": Y[:, LENGTH].copy(),
+        "velocity": out[:, 0], "tension": out[:, 1], "theta_dot": out[:, 2], "F": out[:, 3], "G": out[:, 4],
+        "slack": S.copy(), "segment": np.full(T.size, seg.step_index),
+    })
+    return Y[-1].copy()
 
 
 def _integrate_segment(seg, y, c, floor, tolerances, counter, stats, chunks, protocol):

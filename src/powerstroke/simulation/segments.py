@@ -64,9 +64,9 @@ def build_segments(protocol: Protocol, V_m: float) -> list[Segment]:
             t += step.duration
         elif isinstance(step, LengthStep):
             segments.append(Segment(t, t + step.duration, label, i, quintic=(step.amplitude, step.duration),
-                                    max_step=step.duration / 100))
+                                    max_step=step.duration / 25))
             t += step.duration
-            segments.append(Segment(t, t + step.recovery, f"{label} recovery", i, max_step=0.05))
+            segments.append(Segment(t, t + step.recovery, f"{label} recovery", i, max_step=0.2))
             t += step.recovery
         elif isinstance(step, LengthTrace):
             times, lengths = np.asarray(step.time), np.asarray(step.length)
