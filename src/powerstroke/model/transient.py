@@ -152,12 +152,12 @@ def steady_velocity(x, c):
         v = c.v_peak + (x - c.x_peak) * YIELD_SLOPE
         return v, _dtheta_ss(v, c) * YIELD_SLOPE
     if x < c.x_0:
-        lo, hi = c.v_low, 0.0
+        lo, hi, x_lo, x_hi = c.v_low, 0.0, 0.0, c.x_0
     elif x < c.x_a66:
-        lo, hi = 0.0, c.A66
+        lo, hi, x_lo, x_hi = 0.0, c.A66, c.x_0, c.x_a66
     else:
-        lo, hi = c.A66, c.v_peak
-    v = 0.5 * (lo + hi)
+        lo, hi, x_lo, x_hi = c.A66, c.v_peak, c.x_a66, c.x_peak
+    v = lo + (hi - lo) * (x - x_lo) / (x_hi - x_lo)  # secant start inside the smooth piece
     for _ in range(60):
         f = x_ss(v, c) - x
         if abs(f) < 1e-12 or hi - lo < 1e-13:
