@@ -1,6 +1,36 @@
-"""numba when it is installed; plain Python otherwise (same results, slower)."""
+"""numba when it is installed; plain Python otherwise (same results, slower).
+
+Two decorators:
+* ``njit`` compiles a function without caching, so numba can inline it into its callers
+  (cached callees are linked, not inlined: measured twice as slow here);
+* ``njit_cached`` compiles an entry point and caches it on disk.
+
+numba does not notice when a function *called by* a cached one changes, so the disk cache is
+kept in a folder keyed by a hash of powerstroke's compiled sources: any change to them starts a
+fresh cache, never a stale one.
+"""
 
 from __future__ import annotations
+
+import hashlib
+import os
+import sys
+from pathlib import Path
+
+_COMPILED_SOURCES = ("model/transient.py", "simulation/compiled.py", "_jit.py")
+
+
+def _cache_dir() -> str:
+    root = Path(__file__).parent
+    digest = hashlib.sha256()
+    for name in _COMPILED_SOURCES:
+        digest.update((root / name).read_bytes())
+    base = Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "powerstroke"
+    return str(base / f"numba-{digest.hexdigest()[:16]}")
+
+
+if "numba" not in sys.modules and "NUMBA_CACHE_DIR" not in os.environ:
+    os.environ["NUMBA_CACHE_DIR"] = _cache_dir()
 
 try:
     from numba import njit as _numba_njit
@@ -9,7 +39,10 @@ except ImportError:  # pragma: no cover - numba is a dependency; this keeps the 
 
 
 def njit(fn):
-    """Compile ``fn`` in nopython mode (cached on disk), or return it unchanged without numba."""
-    if _numba_njit is None:
-        return fn
-    return _numba_njit(cache=True)(fn)
+    """Compile ``fn`` in nopython mode (inlinable, not cached), or return it unchanged without numba."""
+    return fn if _numba_njit is None else _numba_njit(fn)
+
+
+def njit_cached(fn):
+    """Compile an entry point in nopython mode and cache it on disk (see the module docstring)."""
+    return fn if _numba_njit is None else _numba_njit(cache=True)(fn)

@@ -28,7 +28,7 @@ import math
 from functools import lru_cache
 from typing import NamedTuple
 
-from .._jit import njit
+from .._jit import njit, njit_cached
 from ..errors import InputError
 from ..parameters import ParameterSet
 from .activation import atp_factor, atp_rate_factors, calcium_factor, overlap_bridges
@@ -152,8 +152,12 @@ def steady_velocity(x, c):
         v = c.v_peak + (x - c.x_peak) * YIELD_SLOPE
         return v, _dtheta_ss(v, c) * YIELD_SLOPE
     if x < c.x_0:
-        lo, hi, x_lo, x_hi = c.v_low, 0.0, 0.0, c.x_0
-    elif x < c.x_a66:
+        # Shortening branch: A42 = A42_0 and theta = A43 + A44 v, so Eq. 4.23 inverts in closed form.
+        K = c.A42_0 / (c.A41 * c.l_cos * c.k_ref)
+        th = math.sqrt(max(c.A41 * c.A41 - (x / K) ** 2, 0.0))
+        v = (th - c.A43) / c.A44
+        return v, c.A44 / max(dx_ss(v, c), 1e-12)
+    if x < c.x_a66:
         lo, hi, x_lo, x_hi = 0.0, c.A66, c.x_0, c.x_a66
     else:
         lo, hi, x_lo, x_hi = c.A66, c.v_peak, c.x_a66, c.x_peak
@@ -314,7 +318,7 @@ def build_constants(p: ParameterSet, pca=4.5, atp_mM=5.0, sarcomere_length_um=2.
     return c
 
 
-@njit
+@njit_cached
 def _peak_stretch_rate(c: Constants) -> float:
     """The stretch rate beyond which the steady x_bar falls again (no steady state above it)."""
     lo, hi = c.A66 * 1.0001, 100.0
@@ -329,7 +333,7 @@ def _peak_stretch_rate(c: Constants) -> float:
     return lo
 
 
-@njit
+@njit_cached
 def _max_reference_fraction(c: Constants) -> float:
     best = 0.0
     v = c.v_low

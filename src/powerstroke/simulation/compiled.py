@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._jit import njit
+from .._jit import njit, njit_cached
 from ..model.transient import derivatives
 
 # Dormand-Prince 5(4) coefficients
@@ -99,13 +99,15 @@ def _error(y, y_new, h, K, rtol, atol):
     return np.sqrt(total / 5.0)
 
 
-@njit
+@njit_cached
 def integrate_length(seg, y0, c, floor, A46, rtol, atol, hmax, slack0, pinned0, max_steps):
     """Integrate one length-controlled segment. Returns (t, Y, slack flags, n_steps, n_events, n_clipped,
     slack entries, final slack, final pinned)."""
     t, t1 = seg[0], seg[1]
     y = y0.copy()
     slack, pinned = slack0, pinned0
+    if pinned and _events(t, y, seg, c, slack, True, floor, A46)[0] <= 0.0:
+        pinned = False  # x_bar is at 0 but free to rise
     cap = 1024
     T = np.empty(cap)
     Y = np.empty((cap, 5))
@@ -184,7 +186,7 @@ def integrate_length(seg, y0, c, floor, A46, rtol, atol, hmax, slack0, pinned0, 
     return T[:n], Y[:n], S[:n], steps, events, clipped, entries, slack, pinned
 
 
-@njit
+@njit_cached
 def outputs(T, Y, S, seg, c, floor, A46):
     """Per sample: velocity, tension, theta_dot, F, G (internal units)."""
     n = T.size

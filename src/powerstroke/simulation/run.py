@@ -111,7 +111,7 @@ def _integrate_compiled(seg, y, c, floor, tolerances, counter, stats, chunks):
     spec = np.array([seg.t0, seg.t1, kind, seg.velocity, amplitude, duration])
     y = y.copy()
     y[SLACK] = 0.0
-    pinned = bool(y[X_BAR] <= 0.0 and _free_x_dot(seg.t0, y, Mode(seg, False, floor), c) <= 0.0)
+    pinned = bool(y[X_BAR] <= 0.0)  # released inside if x_bar is free to rise
     try:
         T, Y, S, steps, events, clipped, entries, _, _ = integrate_length(
             spec, y, c, floor, c.A46, tolerances[0], tolerances[1], seg.max_step, False, pinned, 2_000_000)
