@@ -81,10 +81,9 @@ def _step(t, y, h, seg, c, slack, pinned, floor, A46, K, y_new):
                 acc += h * _A[i, m] * K[m, j]
             tmp[j] = acc
         clipped += _rhs(t + _C[i] * h, tmp, seg, c, slack, pinned, floor, A46, K[i])
-    err = 0.0
     for j in range(5):
         y_new[j] = tmp[j]  # stage 7 is evaluated at the 5th-order solution (FSAL)
-    return clipped, err
+    return clipped
 
 
 @njit
@@ -124,7 +123,7 @@ def integrate_length(seg, y0, c, floor, A46, rtol, atol, hmax, slack0, pinned0, 
         if steps > max_steps:
             raise RuntimeError("compiled integrator: too many steps")
         h = min(h, t1 - t, hmax)
-        cl, _ = _step(t, y, h, seg, c, slack, pinned, floor, A46, K, y_new)
+        cl = _step(t, y, h, seg, c, slack, pinned, floor, A46, K, y_new)
         err = _error(y, y_new, h, K, rtol, atol)
         steps += 1
         if err > 1.0:

@@ -19,7 +19,6 @@ from .segments import Segment
 
 N_S, X_BAR, SLACK, V_A, LENGTH = range(5)
 MAX_EVALUATIONS = 2_000_000  #: per run; a run that needs more is stuck, not slow
-STATE_NAMES = ("N_s", "x_bar", "slack", "v_a", "length")
 
 
 class Mode(NamedTuple):
