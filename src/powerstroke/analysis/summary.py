@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 
+from ..errors import InputError
 from ..protocols.schema import Activate, LengthStep, LoadClamp
 from .transients import final_value, oscillation, rise_time, t1_t2
 
@@ -49,8 +50,6 @@ def _final(t, y):
 
 
 def _safe(fn, *args, default=math.nan):
-    from ..errors import InputError
-
     try:
         return fn(*args)
     except InputError:

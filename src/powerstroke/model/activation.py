@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..errors import NumericalError
 from ..parameters import ParameterSet
 
 
@@ -41,3 +42,18 @@ def atp_factor(atp, p: ParameterSet):
     """Eq. 4.15: N3 = f3 / (f3 + g3) = (A31 [ATP] + A34) / (A32 [ATP]^2 + A33 [ATP] + A34)."""
     f3, g3 = atp_rate_factors(atp, p)
     return f3 / (f3 + g3)
+
+
+def condition_scales(pca, atp_mM, p: ParameterSet) -> tuple[float, float]:
+    """How calcium and ATP scale the reference rates: (N2 N3 / N3_ref, g3 / g3_ref).
+
+    The first scales the steady fraction of strongly bound bridges (Eq. 4.8 relative to the
+    reference conditions), the second G (Eq. 4.2 with g2 constant). See docs/thesis-decoding.md
+    section 4.
+    """
+    _, g3 = atp_rate_factors(atp_mM, p)
+    _, g3_ref = atp_rate_factors(p.atp_ref, p)
+    if g3 < 0 or g3_ref <= 0:
+        raise NumericalError("Eq. 4.17 gives a negative g3: A33 must exceed A31 - A32 [ATP]")
+    n_scale = calcium_factor(pca, p) * atp_factor(atp_mM, p) / atp_factor(p.atp_ref, p)
+    return float(n_scale), float(g3 / g3_ref)

@@ -19,7 +19,7 @@ import numpy as np
 
 from ..errors import InputError, NumericalError
 from ..parameters import THESIS, ParameterSet
-from .activation import atp_factor, atp_rate_factors, calcium_factor, overlap_bridges
+from .activation import condition_scales, overlap_bridges
 from .cycle import steady_cycle
 from .isometric import isometric_constants
 from .mechanics import angular_velocity, mean_extension, peak_torque, tension
@@ -101,31 +101,24 @@ def steady_state(
     F_ref, G_ref = (np.maximum(r, 0.0) for r in reference_rates(v, p))
     N_ref = _fraction(F_ref, G_ref)
 
-    N2 = calcium_factor(cond.pca, p)
-    N3 = atp_factor(cond.atp_mM, p)
-    N3_ref = atp_factor(p.atp_ref, p)
-    _, g3 = atp_rate_factors(cond.atp_mM, p)
-    _, g3_ref = atp_rate_factors(p.atp_ref, p)
-    if g3 < 0 or g3_ref <= 0:
-        raise NumericalError("Eq. 4.17 gives a negative g3: A33 must exceed A31 - A32 [ATP]")
+    condition_scale, g_scale = condition_scales(cond.pca, cond.atp_mM, p)
     Z = float(overlap_bridges(cond.sarcomere_length_um * 1e3, p))
-    condition_scale = N2 * N3 / N3_ref  # Eq. 4.8 relative to the reference conditions
     N = N_ref * condition_scale
     if np.any(N >= 1.0):
         raise NumericalError(
             "these conditions ask for more strongly bound bridges than the overlap holds (N >= 1)"
         )
-    G = G_ref * g3 / g3_ref
+    G = G_ref * g_scale
     F = G * N / (1.0 - N)
     N_s = Z * N
 
     cycle = steady_cycle(v, theta_dot, A42, p)
     N_am = np.maximum(cycle.N_am, 0.0)
     bridges_scale = Z / p.A01 * condition_scale
-    atp_per_ms = N_am / cycle.T_am * bridges_scale * g3 / g3_ref
+    atp_per_ms = N_am / cycle.T_am * bridges_scale * g_scale
     F_tension = tension(N_s, x_bar, p)
     N_s_cycle = N_am * cycle.T_am_s / cycle.T_am * bridges_scale
-    G_cycle = g3 / g3_ref / cycle.T_am_s
+    G_cycle = g_scale / cycle.T_am_s
     free = np.maximum(Z - N_s_cycle, 0.0)
     F_cycle = np.divide(G_cycle * N_s_cycle, free, out=np.zeros_like(free), where=free > 0)
 

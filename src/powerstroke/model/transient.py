@@ -31,7 +31,7 @@ from typing import NamedTuple
 from .._jit import njit, njit_cached
 from ..errors import InputError
 from ..parameters import ParameterSet
-from .activation import atp_factor, atp_rate_factors, calcium_factor, overlap_bridges
+from .activation import condition_scales, overlap_bridges
 from .isometric import isometric_constants
 
 D_MIN = 0.05  #: lower bound of 1 - phi theta' (regularisation, see module docstring)
@@ -296,14 +296,12 @@ def build_constants(p: ParameterSet, pca=4.5, atp_mM=5.0, sarcomere_length_um=2.
     if temperature_C is None:
         temperature_C = p.temperature_ref
     sc1, x_scale, k_factor = temperature_scales(p, temperature_C)
-    f3, g3 = atp_rate_factors(atp_mM, p)
-    _, g3_ref = atp_rate_factors(p.atp_ref, p)
-    n_scale = float(calcium_factor(pca, p) * atp_factor(atp_mM, p) / atp_factor(p.atp_ref, p))
+    n_scale, g_scale = condition_scales(pca, atp_mM, p)
     names = Constants._fields
     base = dict(
         l_cos=iso.l_cos, k_ref=p.k, A41=iso.A41, A42_0=iso.A42_0, A43=iso.A43, A44=iso.A44,
         v_low=(iso.A41 - iso.A43) / iso.A44, Z=float(overlap_bridges(sarcomere_length_um * 1e3, p)),
-        n_scale=n_scale, g_scale=float(g3 / g3_ref), sc1=sc1, x_scale=x_scale, k=p.k * k_factor, T0=p.T0,
+        n_scale=n_scale, g_scale=g_scale, sc1=sc1, x_scale=x_scale, k=p.k * k_factor, T0=p.T0,
         x_0=0.0, x_a66=0.0, v_peak=0.0, x_peak=0.0,
     )
     for name in names:

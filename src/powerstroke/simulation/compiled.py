@@ -40,9 +40,15 @@ def _command(t, seg):
 
 
 @njit
+def _velocity(cmd, N, x, c, slack, floor, A46):
+    """v_a: the command while taut; while slack, the velocity that holds the tension at the floor."""
+    return (floor - c.k * N * x) / A46 if slack else cmd
+
+
+@njit
 def _rhs(t, y, seg, c, slack, pinned, floor, A46, dy):
     cmd = _command(t, seg)
-    v = (floor - c.k * y[0] * y[1]) / A46 if slack else cmd
+    v = _velocity(cmd, y[0], y[1], c, slack, floor, A46)
     r = derivatives(max(y[1], 0.0), y[0], v, c)
     dy[0] = r.N_dot
     dy[1] = 0.0 if pinned else r.x_dot
@@ -56,7 +62,7 @@ def _rhs(t, y, seg, c, slack, pinned, floor, A46, dy):
 def _events(t, y, seg, c, slack, pinned, floor, A46):
     """(pin event, slack event) values; each triggers on a downward crossing of zero."""
     cmd = _command(t, seg)
-    v = (floor - c.k * y[0] * y[1]) / A46 if slack else cmd
+    v = _velocity(cmd, y[0], y[1], c, slack, floor, A46)
     if pinned:
         g_pin = -derivatives(0.0, y[0], v, c).x_dot  # free to rise when x_dot turns positive
     else:
@@ -192,7 +198,7 @@ def outputs(T, Y, S, seg, c, floor, A46):
     out = np.empty((n, 5))
     for i in range(n):
         cmd = _command(T[i], seg)
-        v = (floor - c.k * Y[i, 0] * Y[i, 1]) / A46 if S[i] else cmd
+        v = _velocity(cmd, Y[i, 0], Y[i, 1], c, S[i], floor, A46)
         r = derivatives(max(Y[i, 1], 0.0), Y[i, 0], v, c)
         out[i, 0] = v
         out[i, 1] = floor if S[i] else c.k * Y[i, 0] * Y[i, 1] + A46 * v
