@@ -67,6 +67,12 @@ def build_parser() -> argparse.ArgumentParser:
     steps.add_argument("--csv", type=Path, metavar="FILE", help="write the table to FILE")
     _add_parameter_options(steps)
 
+    rep = sub.add_parser("reproduce", help="every figure of thesis chapters 4-5 with its checks, and an HTML report")
+    rep.add_argument("--out", type=Path, default=Path("results"), metavar="DIR",
+                     help="folder for fig_*.png/.svg/.csv, report.html and the decoding record (default: results)")
+    rep.add_argument("--figure", nargs="+", metavar="N", help="only these figures, e.g. 4.2 5.1 (default: all 19)")
+    _add_parameter_options(rep)
+
     params = sub.add_parser("params", help="list the parameter set with units, sources and bounds")
     _add_parameter_options(params)
     return parser
@@ -165,6 +171,25 @@ def _run_steps(args) -> int:
     return 0
 
 
+def _run_reproduce(args) -> int:
+    from .report import reproduce
+
+    p = _parameters(args)
+    show = sys.stderr.isatty()
+
+    def progress(what, done, total):
+        if show:
+            print(f"\r[{done}/{total}] {what:<12}", end="", file=sys.stderr, flush=True)
+
+    r = reproduce(args.out, p, args.figure, progress)
+    if show:
+        print(file=sys.stderr)
+    print(f"wrote {len(r.written)} files to {args.out} in {r.seconds:.1f} s; open {args.out / 'report.html'}")
+    print(f"checks: {r.count('pass')} pass, {r.count('fail')} fail, {r.count('known')} known failures, "
+          f"{r.count('unexpected')} known failures now pass")
+    return 0 if r.count("fail") == 0 else 1
+
+
 def _run_params(args) -> int:
     from .model.isometric import isometric_constants
 
@@ -181,7 +206,8 @@ def _run_params(args) -> int:
 def main(argv: list[str] | None = None) -> int:
     try:
         args = build_parser().parse_args(argv)
-        commands = {"steady": _run_steady, "run": _run_protocol, "steps": _run_steps, "params": _run_params}
+        commands = {"steady": _run_steady, "run": _run_protocol, "steps": _run_steps, "reproduce": _run_reproduce,
+                    "params": _run_params}
         return commands[args.command](args)
     except PowerstrokeError as err:
         print(f"powerstroke: error: {err}", file=sys.stderr)

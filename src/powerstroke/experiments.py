@@ -1,39 +1,111 @@
-"""Ready-made experiments built from protocols: the Ford-Huxley-Simmons length-step ladder."""
+"""Ready-made experiments built from protocols: length steps, the Ford-Huxley-Simmons ladder,
+load clamps and isovelocity ramps.
+
+The single-run functions are memoised on their arguments (parameter sets are immutable and
+hashable), so the reproduction figures and the validation checks that look at the same run
+simulate it once.
+"""
 
 from __future__ import annotations
+
+from functools import lru_cache
 
 import numpy as np
 
 from .analysis.transients import t1_t2
 from .errors import InputError
 from .parameters import THESIS, ParameterSet
-from .protocols.loader import LENGTH_STEP_DURATION_MS, MAX_STEP_AMPLITUDE_NM
-from .protocols.schema import Hold, LengthStep, Protocol
+from .protocols.loader import HALF_SARCOMERE_NM, LENGTH_STEP_DURATION_MS, MAX_STEP_AMPLITUDE_NM
+from .protocols.schema import Activate, Hold, LengthStep, LoadClamp, Protocol, Ramp
 from .simulation import simulate
+from .simulation.run import SimulationResult
 
 HOLD_BEFORE_MS = 1.0  #: isometric hold before each step (the run starts in the isometric steady state)
+CACHE_SIZE = 1024  #: runs kept in memory; a step run with 40 ms of recovery is a few hundred kB
 
 
-def step_ladder(amplitudes_nm, duration_ms: float, recovery_ms: float = 40.0, temperature_C: float | None = None,
-                params: ParameterSet = THESIS, engine: str = "compiled") -> tuple[list[str], np.ndarray]:
-    """T1, T2 and phase-2 duration for each step amplitude (Sec. 5.2 definitions), one row per step."""
+def _check_temperature(temperature: float) -> None:
+    if not -5.0 <= temperature <= 40.0:
+        raise InputError(f"--temperature {temperature:g} C is outside the allowed range [-5, 40] C")
+
+
+@lru_cache(maxsize=CACHE_SIZE)
+def length_step(amplitude_nm: float, duration_ms: float, recovery_ms: float = 40.0,
+                temperature_C: float | None = None, params: ParameterSet = THESIS,
+                engine: str = "compiled") -> tuple[dict, SimulationResult]:
+    """One length step from the isometric tetanus: (T1/T2 analysis of Sec. 5.2, the run).
+
+    T1 and T2 are relative to the isometric tension at the run's temperature.
+    """
     lo, hi = LENGTH_STEP_DURATION_MS
     if not lo <= duration_ms <= hi:
         raise InputError(f"--duration {duration_ms:g} ms is outside the allowed range [{lo:g}, {hi:g}] ms")
     if recovery_ms <= 0:
         raise InputError(f"--recovery must be positive, got {recovery_ms:g} ms")
+    if amplitude_nm == 0 or abs(amplitude_nm) > MAX_STEP_AMPLITUDE_NM:
+        raise InputError(f"--amplitude {amplitude_nm:g} nm: allowed are non-zero steps up to {MAX_STEP_AMPLITUDE_NM:g} nm")
     temperature = params.temperature_ref if temperature_C is None else temperature_C
-    if not -5.0 <= temperature <= 40.0:
-        raise InputError(f"--temperature {temperature:g} C is outside the allowed range [-5, 40] C")
+    _check_temperature(temperature)
+    protocol = Protocol(steps=(Hold(HOLD_BEFORE_MS), LengthStep(amplitude_nm, duration_ms, recovery_ms)),
+                        name=f"{amplitude_nm:g} nm in {duration_ms:g} ms", temperature_C=temperature)
+    r = simulate(protocol, params, engine=engine)
+    T0_here = r.tension[0]  # isometric tension at this temperature
+    d = t1_t2(r.t, r.tension / T0_here, r.x_bar, HOLD_BEFORE_MS, HOLD_BEFORE_MS + duration_ms, r.x_bar_0,
+              amplitude_nm)
+    return d, r
+
+
+def step_ladder(amplitudes_nm, duration_ms: float, recovery_ms: float = 40.0, temperature_C: float | None = None,
+                params: ParameterSet = THESIS, engine: str = "compiled") -> tuple[list[str], np.ndarray]:
+    """T1, T2 and phase-2 duration for each step amplitude (Sec. 5.2 definitions), one row per step."""
     rows = []
     for amplitude in amplitudes_nm:
-        if amplitude == 0 or abs(amplitude) > MAX_STEP_AMPLITUDE_NM:
-            raise InputError(f"--amplitude {amplitude:g} nm: allowed are non-zero steps up to {MAX_STEP_AMPLITUDE_NM:g} nm")
-        protocol = Protocol(steps=(Hold(HOLD_BEFORE_MS), LengthStep(amplitude, duration_ms, recovery_ms)),
-                            name=f"{amplitude:g} nm in {duration_ms:g} ms", temperature_C=temperature)
-        r = simulate(protocol, params, engine=engine)
-        T0_here = r.tension[0]  # isometric tension at this temperature
-        d = t1_t2(r.t, r.tension / T0_here, r.x_bar, HOLD_BEFORE_MS, HOLD_BEFORE_MS + duration_ms, r.x_bar_0, amplitude)
+        d, r = length_step(float(amplitude), float(duration_ms), float(recovery_ms), temperature_C, params, engine)
         rows.append([amplitude, duration_ms, d["T1"], d["T2"], d["phase2_duration"], float(r.stats["slack_entries"] > 0)])
     columns = ["amplitude [nm]", "duration [ms]", "T1/T0", "T2/T0", "phase 2 [ms]", "reached floor"]
     return columns, np.array(rows)
+
+
+def floor_intercept(duration_ms: float, params: ParameterSet = THESIS, resolution_nm: float = 0.05,
+                    bracket_nm: tuple[float, float] = (1.0, 12.0)) -> float:
+    """The release [nm] at which T1 first reaches the 1% T0 floor: bisection on the amplitude.
+
+    The thesis's "T1 reaches zero" (Sec. 5.1.2): with the floor, T1 cannot go below 0.01 T0.
+    """
+    lo, hi = bracket_nm  # T1 above the floor at lo, at the floor at hi
+    floor = 0.0101  # the 1% floor plus the solver's slack
+    if length_step(-lo, duration_ms, params=params)[0]["T1"] <= floor or \
+            length_step(-hi, duration_ms, params=params)[0]["T1"] > floor:
+        raise InputError(f"T1 does not cross the floor between {lo:g} and {hi:g} nm releases")
+    while hi - lo > resolution_nm:
+        mid = 0.5 * (lo + hi)
+        lo, hi = (lo, mid) if length_step(-mid, duration_ms, params=params)[0]["T1"] <= floor else (mid, hi)
+    return 0.5 * (lo + hi)
+
+
+@lru_cache(maxsize=CACHE_SIZE)
+def load_clamp(load: float, duration_ms: float, muscle_length_mm: float, ramp_ms: float = 0.0,
+               mass: float | None = None, viscosity: float = 0.0, params: ParameterSet = THESIS,
+               hold_ms: float = HOLD_BEFORE_MS) -> SimulationResult:
+    """A load step or ramp to ``load`` T0 from the isometric tetanus (Sec. 5.3.2).
+
+    ``mass`` is the weight of the moving mass in T0 (None: proportional to the load),
+    ``viscosity`` in T0 / V_m; the muscle is ``muscle_length_mm`` of half-sarcomeres in series.
+    """
+    half_sarcomeres = muscle_length_mm * 1e6 / HALF_SARCOMERE_NM  # at the 2.1 um optimum
+    protocol = Protocol(steps=(Hold(hold_ms), LoadClamp(load, ramp_ms, duration_ms, mass, viscosity, half_sarcomeres)),
+                        name=f"load {load:g} T0")
+    return simulate(protocol, params)
+
+
+@lru_cache(maxsize=CACHE_SIZE)
+def isovelocity(velocity_um_s: float, duration_ms: float, params: ParameterSet = THESIS,
+                tension_floor: float = 0.01) -> SimulationResult:
+    """An isovelocity ramp from the isometric tetanus."""
+    return simulate(Protocol(steps=(Ramp(velocity_um_s, duration_ms),), tension_floor=tension_floor), params)
+
+
+@lru_cache(maxsize=16)
+def tetanus(duration_ms: float, params: ParameterSet = THESIS) -> SimulationResult:
+    """Activation from rest at fixed length (Sec. 5.2)."""
+    return simulate(Protocol(steps=(Activate(duration_ms),)), params)

@@ -7,7 +7,7 @@ list, and so will the reproduction report: one source of truth for pass and fail
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import lru_cache
 from typing import Callable
 
@@ -30,6 +30,8 @@ class Check:
     kind: str  #: "rel" |x/e - 1| <= tol, "abs" |x - e| <= tol, "max" x <= e, "min" x >= e
     source: str
     reason: str
+    figure: str = ""  #: the thesis figure the check belongs to ("4.6"), or "" for a section's values
+    known_failure: str = ""  #: why the model does not reproduce this (the check is then expected to fail)
 
     def passes(self, value: float) -> bool:
         e, tol = self.expected, self.tolerance
@@ -56,6 +58,11 @@ class CheckResult:
 
 def run_checks(params: ParameterSet = THESIS, checks=None) -> list[CheckResult]:
     return [CheckResult(c, float(c.compute(params))) for c in (checks or STEADY_CHECKS)]
+
+
+def on_figure(figure: str, *checks: Check) -> tuple[Check, ...]:
+    """The same checks, tagged with the thesis figure they support."""
+    return tuple(replace(c, figure=figure) for c in checks)
 
 
 # --- helpers (each computes from the model, never from the expected value) ---
@@ -153,74 +160,91 @@ TH = "thesis Sec. 4.5"
 R3 = "issue tolerance 3%: OCR-rounded thesis values and the chain of derived constants"
 
 STEADY_CHECKS: tuple[Check, ...] = (
-    # --- isometric values of section 4.5 ---
-    Check("N_s0 (Eq. 4.4 with Eqs. 4.43-4.44)", 78.66, _at(0, "N_s"), 0.03, "rel", TH, R3),
-    Check("N_s0 (Eq. 4.38)", 78.66, _iso("N_s0"), 0.03, "rel", TH, R3),
-    Check("x_bar_0 [nm]", 8.036, _at(0, "x_bar"), 0.03, "rel", TH, R3),
-    Check("isometric tension [pN]", 449.7, _at(0, "tension"), 0.03, "rel", TH,
-          "N_s from the printed F(0), G(0) is 1.5% above Eq. 4.38's; 3% covers it"),
-    Check("T_am_s0 [ms]", 143.1, _at(0, "T_am_s"), 0.03, "rel", TH, R3),
-    Check("A43 [rad/s]", 2.744, lambda p: isometric_constants(p).A43 * 1e3, 0.03, "rel", TH, R3),
-    Check("A42_0 [1e-21 N m]", 97.79, _iso("A42_0"), 0.03, "rel", TH, R3),
-    Check("N_am0", 102.0, _at(0, "N_am"), 0.03, "rel", TH, R3),
-    Check("T_am0 [ms] (cycle closes, Eq. 4.29)", 185.0, _at(0, "T_am"), 0.001, "rel", TH,
-          "c2 is derived so that Eq. 4.29 returns T_am0 at v = 0; only rounding may differ"),
-    Check("c_r0 (Eq. 4.36 from steady x_bar)", 0.6,
-          lambda p: p.theta_s0 * isometric_constants(p).l_cos * p.k * _at(0, "x_bar")(p) / p.e, 0.03, "rel", TH, R3),
-    Check("T_am_w [ms] (Eq. 4.40)", 6.12, _iso("T_am_w"), 0.03, "rel", TH, R3),
-    Check("refractory period, isometric [ms]", 20.0, _refractory_at(0.0), 0.05, "rel", TH,
-          "the thesis says 'about 20 ms'; its invariant part is ill-conditioned (docs/thesis-decoding.md)"),
-    Check("refractory period at V_m [ms]", 33.0, _refractory_at(-1.0), 0.05, "rel", TH, "the thesis says 'about 33 ms'"),
-    Check("f_am [pN] (Eq. 4.31)", 9.58, _iso("f_am"), 0.03, "rel", TH, R3),
-    Check("A41 [rad/ms]", 0.129, _iso("A41"), 0.03, "rel", TH, R3),
-    Check("E0 [ATP/s per cross-bridge]", 3.06, lambda p: _E0(p) / (p.e * p.A01) * 1e3, 0.03, "rel", TH, R3),
-    Check("tension at -1.05 V_m [T0]", 0.0, _at(-1.05, "tension", _T0), 1e-3, "abs", TH,
-          "A41 is defined by zero tension at 1.05 V_m; 0.1% of T0 allows for N_s of the fit"),
-    Check("A42 at a stretch of V_m [A42_0]", 1.5, lambda p: _at(1.0, "A42")(p) / isometric_constants(p).A42_0,
-          0.03, "rel", "thesis Sec. 4.5.3", R3),
-    # --- shortening: Hill (1938, 1964) ---
-    Check("max |T/T0 - Hill 1938| over shortening", 0.05, _hill_tension_error, 0, "max", "Hill 1938, a/T0 = b/V_m = 0.18",
-          "thesis Fig. 4.6 claims close agreement; 0.05 T0 is the issue's bound"),
-    Check("max |E/E_Hill - 1| for 0.1-0.5 V_m", 0.10, _hill_energy_error, 0, "max", "Hill 1964",
-          "the fit target of Sec. 4.5.2; 10% is the issue's bound"),
-    Check("energy-rate peak, shortening speed [V_m] >=", 0.3, _energy_peak_speed, 0, "min", "Hill 1964", "peak in 0.3-0.7 V_m"),
-    Check("energy-rate peak, shortening speed [V_m] <=", 0.7, _energy_peak_speed, 0, "max", "Hill 1964", "peak in 0.3-0.7 V_m"),
-    # --- lengthening ---
-    Check("tension at a stretch of 0.02 V_m [T0] >=", 1.25, _at(0.02, "tension", _T0), 0, "min",
-          "Katz 1939; Granzier et al. 1989", "force rises steeply for slow stretch"),
-    Check("min tension for 0.2-1 V_m stretch [T0] >=", 1.5, _lengthening_tension_extreme("min"), 0, "min",
-          "Granzier et al. 1989", "yield at 1.6-1.8 T0; the issue allows 1.5-1.9"),
-    Check("max tension for 0.2-1 V_m stretch [T0] <=", 1.9, _lengthening_tension_extreme("max"), 0, "max",
-          "Granzier et al. 1989", "yield at 1.6-1.8 T0; the issue allows 1.5-1.9"),
-    Check("slow-stretch energy minimum [E0] <", 0.7, lambda p: float(_slow_stretch_energy_minimum(p)[1].min()), 0, "max",
-          "Curtin & Davies 1975", "energy falls sharply for slow stretch"),
-    Check("speed of that minimum [V_m] >=", 0.01,
-          lambda p: float(_slow_stretch_energy_minimum(p)[0][np.argmin(_slow_stretch_energy_minimum(p)[1])]), 0, "min",
-          "Curtin & Davies 1975", "lowest near 0.06 V_m; the issue allows 0.01-0.1"),
-    Check("speed of that minimum [V_m] <=", 0.1,
-          lambda p: float(_slow_stretch_energy_minimum(p)[0][np.argmin(_slow_stretch_energy_minimum(p)[1])]), 0, "max",
-          "Curtin & Davies 1975", "lowest near 0.06 V_m; the issue allows 0.01-0.1"),
-    Check("energy rate at a stretch of 0.8 V_m [E0]", 1.0, _at(0.8, "energy_rate", _E0), 0.25, "rel",
-          "Curtin & Davies 1975", "back near E0 (Delta-d is identified from this criterion, so it guards that identification)"),
-    # --- calcium, ATP, length ---
-    Check("pCa of half-maximal force", 6.29, _pca50, 0.01, "abs", "thesis Sec. 4.5.1 (Julian & Moss 1980)",
-          "Eq. 4.12 with A22 = 6.29; 0.01 pCa is the root-finder's and saturation's slack"),
-    *(
-        Check(f"force at {float(row['atp_mM']):g} mM ATP / force at 50 uM", float(row["relative_tension"]),
-              _atp_ratio(float(row["atp_mM"])), 0.06, "abs", "Cooke & Bialek 1979 (data/cooke_bialek1979_points.csv)",
-              "the quoted percentages are read off a figure; 0.06 is the issue's bound")
-        for row in load_reference("cooke_bialek1979_points.csv") if float(row["atp_mM"]) >= 1.0
+    # --- isometric values of section 4.5 (no figure) ---
+    *on_figure("",
+        Check("A43 [rad/s]", 2.744, lambda p: isometric_constants(p).A43 * 1e3, 0.03, "rel", TH, R3),
+        Check("A42_0 [1e-21 N m]", 97.79, _iso("A42_0"), 0.03, "rel", TH, R3),
+        Check("c_r0 (Eq. 4.36 from steady x_bar)", 0.6,
+              lambda p: p.theta_s0 * isometric_constants(p).l_cos * p.k * _at(0, "x_bar")(p) / p.e, 0.03, "rel", TH, R3),
+        Check("T_am_w [ms] (Eq. 4.40)", 6.12, _iso("T_am_w"), 0.03, "rel", TH, R3),
+        Check("refractory period, isometric [ms]", 20.0, _refractory_at(0.0), 0.05, "rel", TH,
+              "the thesis says 'about 20 ms'; its invariant part is ill-conditioned (docs/thesis-decoding.md)"),
+        Check("refractory period at V_m [ms]", 33.0, _refractory_at(-1.0), 0.05, "rel", TH, "the thesis says 'about 33 ms'"),
+        Check("f_am [pN] (Eq. 4.31)", 9.58, _iso("f_am"), 0.03, "rel", TH, R3),
+        Check("A41 [rad/ms]", 0.129, _iso("A41"), 0.03, "rel", TH, R3),
+        Check("A42 at a stretch of V_m [A42_0]", 1.5, lambda p: _at(1.0, "A42")(p) / isometric_constants(p).A42_0,
+              0.03, "rel", "thesis Sec. 4.5.3", R3),
     ),
-    Check("force at 1.27 um sarcomere length [T0]", 0.0, _length_tension(1.27), 0.12, "abs", "Gordon et al. 1966",
-          "the printed A02 puts the ascending zero at 1.22 um, so 0.11 T0 remains at 1.27 um (decoding record)"),
-    Check("force at 3.65 um sarcomere length [T0]", 0.0, _length_tension(3.65), 0.01, "abs", "Gordon et al. 1966",
-          "the descending zero falls at 3.60 um"),
-    Check("force on the plateau 2.0-2.25 um [of optimum] >=", 0.98, _plateau_minimum, 0, "min", "Gordon et al. 1966",
-          "a parabola is not flat; 2% is the curvature of Eq. 4.9 at the plateau's ends"),
-    # --- internal consistency ---
-    Check("max |N_s(fit)/N_s(cycle) - 1|, shortening to 0.4 V_m", 0.05, _ns_fit_vs_cycle, 0, "max", "thesis Sec. 4.5.4",
-          "Eqs. 4.43-4.44 were fitted to the cycle's F and G; the relative gap is 4.8% at 0.4 V_m and grows to "
-          "7.8% near 0.7 V_m where N_s < 4 (the absolute check below covers that range)"),
-    Check("max |N_s(fit) - N_s(cycle)| / N_s0, all shortening", 0.02, _ns_fit_vs_cycle_absolute, 0, "max",
-          "thesis Sec. 4.5.4", "absolute agreement where N_s itself is small"),
+    # --- Fig. 4.2, force-length ---
+    *on_figure("4.2",
+        Check("force at 1.27 um sarcomere length [T0]", 0.0, _length_tension(1.27), 0.12, "abs", "Gordon et al. 1966",
+              "the printed A02 puts the ascending zero at 1.22 um, so 0.11 T0 remains at 1.27 um (decoding record)"),
+        Check("force at 3.65 um sarcomere length [T0]", 0.0, _length_tension(3.65), 0.01, "abs", "Gordon et al. 1966",
+              "the descending zero falls at 3.60 um"),
+        Check("force on the plateau 2.0-2.25 um [of optimum] >=", 0.98, _plateau_minimum, 0, "min", "Gordon et al. 1966",
+              "a parabola is not flat; 2% is the curvature of Eq. 4.9 at the plateau's ends"),
+    ),
+    # --- Fig. 4.3, force-pCa ---
+    *on_figure("4.3",
+        Check("pCa of half-maximal force", 6.29, _pca50, 0.01, "abs", "thesis Sec. 4.5.1 (Julian & Moss 1980)",
+              "Eq. 4.12 with A22 = 6.29; 0.01 pCa is the root-finder's and saturation's slack"),
+    ),
+    # --- Fig. 4.4, force-[ATP] ---
+    *on_figure("4.4",
+        *(
+            Check(f"force at {float(row['atp_mM']):g} mM ATP / force at 50 uM", float(row["relative_tension"]),
+                  _atp_ratio(float(row["atp_mM"])), 0.06, "abs", "Cooke & Bialek 1979 (data/cooke_bialek1979_points.csv)",
+                  "the quoted percentages are read off a figure; 0.06 is the issue's bound")
+            for row in load_reference("cooke_bialek1979_points.csv") if float(row["atp_mM"]) >= 1.0
+        ),
+    ),
+    # --- Fig. 4.5, energy liberation, cycle period, N_am ---
+    *on_figure("4.5",
+        Check("T_am_s0 [ms]", 143.1, _at(0, "T_am_s"), 0.03, "rel", TH, R3),
+        Check("N_am0", 102.0, _at(0, "N_am"), 0.03, "rel", TH, R3),
+        Check("T_am0 [ms] (cycle closes, Eq. 4.29)", 185.0, _at(0, "T_am"), 0.001, "rel", TH,
+              "c2 is derived so that Eq. 4.29 returns T_am0 at v = 0; only rounding may differ"),
+        Check("E0 [ATP/s per cross-bridge]", 3.06, lambda p: _E0(p) / (p.e * p.A01) * 1e3, 0.03, "rel", TH, R3),
+        Check("max |E/E_Hill - 1| for 0.1-0.5 V_m", 0.10, _hill_energy_error, 0, "max", "Hill 1964",
+              "the fit target of Sec. 4.5.2; 10% is the issue's bound"),
+        Check("energy-rate peak, shortening speed [V_m] >=", 0.3, _energy_peak_speed, 0, "min", "Hill 1964", "peak in 0.3-0.7 V_m"),
+        Check("energy-rate peak, shortening speed [V_m] <=", 0.7, _energy_peak_speed, 0, "max", "Hill 1964", "peak in 0.3-0.7 V_m"),
+        Check("slow-stretch energy minimum [E0] <", 0.7, lambda p: float(_slow_stretch_energy_minimum(p)[1].min()), 0, "max",
+              "Curtin & Davies 1975", "energy falls sharply for slow stretch"),
+        Check("speed of that minimum [V_m] >=", 0.01,
+              lambda p: float(_slow_stretch_energy_minimum(p)[0][np.argmin(_slow_stretch_energy_minimum(p)[1])]), 0, "min",
+              "Curtin & Davies 1975", "lowest near 0.06 V_m; the issue allows 0.01-0.1"),
+        Check("speed of that minimum [V_m] <=", 0.1,
+              lambda p: float(_slow_stretch_energy_minimum(p)[0][np.argmin(_slow_stretch_energy_minimum(p)[1])]), 0, "max",
+              "Curtin & Davies 1975", "lowest near 0.06 V_m; the issue allows 0.01-0.1"),
+        Check("energy rate at a stretch of 0.8 V_m [E0]", 1.0, _at(0.8, "energy_rate", _E0), 0.25, "rel",
+              "Curtin & Davies 1975", "back near E0 (Delta-d is identified from this criterion, so it guards that identification)"),
+    ),
+    # --- Fig. 4.6, tension, N_s, x_bar against velocity ---
+    *on_figure("4.6",
+        Check("N_s0 (Eq. 4.4 with Eqs. 4.43-4.44)", 78.66, _at(0, "N_s"), 0.03, "rel", TH, R3),
+        Check("N_s0 (Eq. 4.38)", 78.66, _iso("N_s0"), 0.03, "rel", TH, R3),
+        Check("x_bar_0 [nm]", 8.036, _at(0, "x_bar"), 0.03, "rel", TH, R3),
+        Check("isometric tension [pN]", 449.7, _at(0, "tension"), 0.03, "rel", TH,
+              "N_s from the printed F(0), G(0) is 1.5% above Eq. 4.38's; 3% covers it"),
+        Check("tension at -1.05 V_m [T0]", 0.0, _at(-1.05, "tension", _T0), 1e-3, "abs", TH,
+              "A41 is defined by zero tension at 1.05 V_m; 0.1% of T0 allows for N_s of the fit"),
+        Check("max |T/T0 - Hill 1938| over shortening", 0.05, _hill_tension_error, 0, "max", "Hill 1938, a/T0 = b/V_m = 0.18",
+              "thesis Fig. 4.6 claims close agreement; 0.05 T0 is the issue's bound"),
+        Check("tension at a stretch of 0.02 V_m [T0] >=", 1.25, _at(0.02, "tension", _T0), 0, "min",
+              "Katz 1939; Granzier et al. 1989", "force rises steeply for slow stretch"),
+        Check("min tension for 0.2-1 V_m stretch [T0] >=", 1.5, _lengthening_tension_extreme("min"), 0, "min",
+              "Granzier et al. 1989", "yield at 1.6-1.8 T0; the issue allows 1.5-1.9"),
+        Check("max tension for 0.2-1 V_m stretch [T0] <=", 1.9, _lengthening_tension_extreme("max"), 0, "max",
+              "Granzier et al. 1989", "yield at 1.6-1.8 T0; the issue allows 1.5-1.9"),
+    ),
+    # --- Fig. 4.8, fitted F and G against the cycle's ---
+    *on_figure("4.8",
+        Check("max |N_s(fit)/N_s(cycle) - 1|, shortening to 0.4 V_m", 0.05, _ns_fit_vs_cycle, 0, "max", "thesis Sec. 4.5.4",
+              "Eqs. 4.43-4.44 were fitted to the cycle's F and G; the relative gap is 4.8% at 0.4 V_m and grows to "
+              "7.8% near 0.7 V_m where N_s < 4 (the absolute check below covers that range)"),
+        Check("max |N_s(fit) - N_s(cycle)| / N_s0, all shortening", 0.02, _ns_fit_vs_cycle_absolute, 0, "max",
+              "thesis Sec. 4.5.4", "absolute agreement where N_s itself is small"),
+    
+    ),
 )

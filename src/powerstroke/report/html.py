@@ -1,0 +1,107 @@
+"""The self-contained HTML reproduction report: a summary, then each figure with its checks.
+
+Pictures are embedded (base64 PNG), so the file can be mailed or archived alone; the SVG and
+CSV beside it are linked.
+"""
+
+from __future__ import annotations
+
+import base64
+import html
+from pathlib import Path
+
+from ..validation import CheckResult
+
+STATUS_TEXT = {"pass": "pass", "fail": "FAIL", "known": "known failure", "unexpected": "passes (marked known failure)"}
+
+
+def status(result: CheckResult) -> str:
+    """pass, fail, known (a documented non-reproduction that still fails) or unexpected (it now passes)."""
+    if result.check.known_failure:
+        return "unexpected" if result.passed else "known"
+    return "pass" if result.passed else "fail"
+
+
+def expected_text(check) -> str:
+    e, tol = check.expected, check.tolerance
+    return {"rel": f"{e:.4g} &plusmn; {100 * tol:.3g}%", "abs": f"{e:.4g} &plusmn; {tol:.3g}",
+            "max": f"&le; {e:.4g}", "min": f"&ge; {e:.4g}"}[check.kind]
+
+
+def _esc(text: str) -> str:
+    return html.escape(str(text), quote=True)
+
+
+def _check_rows(results: list[CheckResult]) -> str:
+    rows = []
+    for r in results:
+        c, s = r.check, status(r)
+        why = c.reason + (f" <em>Known failure: {_esc(c.known_failure)}</em>" if c.known_failure else "")
+        rows.append(f"<tr class='{s}'><td>{_esc(c.name)}</td><td>{expected_text(c)}</td><td>{r.value:.5g}</td>"
+                    f"<td class='status'>{STATUS_TEXT[s]}</td><td>{_esc(c.source)}</td><td>{why}</td></tr>")
+    return ("<table class='checks'><tr><th>quantity</th><th>thesis or data</th><th>powerstroke</th><th>result</th>"
+            "<th>source</th><th>tolerance: reason</th></tr>" + "".join(rows) + "</table>")
+
+
+def _counts(results: list[CheckResult]) -> dict[str, int]:
+    counts = dict.fromkeys(STATUS_TEXT, 0)
+    for r in results:
+        counts[status(r)] += 1
+    return counts
+
+
+CSS = """
+body { font-family: sans-serif; max-width: 70em; margin: 2em auto; line-height: 1.4; color: #222; }
+table { border-collapse: collapse; margin: 0.5em 0 1.5em; font-size: 0.9em; }
+td, th { border: 1px solid #ccc; padding: 0.25em 0.5em; vertical-align: top; text-align: left; }
+tr.pass td.status { color: #1a7f37; } tr.fail td.status { color: #fff; background: #cf222e; }
+tr.known td.status { color: #9a6700; } tr.unexpected td.status { color: #fff; background: #bf8700; }
+img { max-width: 100%; } .caption { font-style: italic; } .note { color: #555; font-size: 0.9em; }
+"""
+
+
+def write_report(path: Path, figures, results: list[CheckResult], meta: dict[str, str], extra_sections=()) -> None:
+    """``figures``: FigureData in order, drawn beside ``path`` as <stem>.png/.svg/.csv."""
+    by_figure: dict[str, list[CheckResult]] = {}
+    for r in results:
+        by_figure.setdefault(r.check.figure, []).append(r)
+    total = _counts(results)
+    summary_rows = []
+    for fig in figures:
+        c = _counts(by_figure.get(fig.number, []))
+        n = sum(c.values())
+        summary_rows.append(f"<tr><td><a href='#fig{fig.number}'>Fig. {fig.number}</a></td><td>{n}</td>"
+                            f"<td>{c['pass']}</td><td>{c['fail']}</td><td>{c['known']}</td><td>{c['unexpected']}</td></tr>")
+    c = _counts(by_figure.get("", []))
+    summary_rows.append(f"<tr><td><a href='#other'>values without a figure</a></td><td>{sum(c.values())}</td>"
+                        f"<td>{c['pass']}</td><td>{c['fail']}</td><td>{c['known']}</td><td>{c['unexpected']}</td></tr>")
+    parts = [
+        "<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'><title>powerstroke reproduction report</title>",
+        f"<style>{CSS}</style></head><body>",
+        "<h1>Reproduction of the thesis's chapters 4 and 5</h1>",
+        "<p>" + "<br>".join(f"<b>{_esc(k)}</b>: {_esc(v)}" for k, v in meta.items()) + "</p>",
+        "<p>Every curve is computed from the model's equations and the identified parameters; nothing is tuned "
+        "to a target. How the OCR'd thesis was read, and where powerstroke departs from it, is in the "
+        "<a href='thesis-decoding.md'>decoding record</a>. The checks below are the same list the test suite "
+        "runs (<code>powerstroke.validation</code>).</p>",
+        "<h2>Summary</h2>",
+        f"<p><b>{total['pass']}</b> checks pass, <b>{total['fail']}</b> fail, <b>{total['known']}</b> are known "
+        f"failures (documented non-reproductions), <b>{total['unexpected']}</b> known failures now pass.</p>",
+        "<table><tr><th>figure</th><th>checks</th><th>pass</th><th>fail</th><th>known failure</th>"
+        "<th>unexpected pass</th></tr>" + "".join(summary_rows) + "</table>",
+        *extra_sections,
+    ]
+    for fig in figures:
+        png = (path.parent / f"{fig.stem}.png").read_bytes()
+        parts += [
+            f"<h2 id='fig{fig.number}'>Fig. {fig.number}</h2>",
+            f"<p class='caption'>Thesis caption: {_esc(fig.caption)}</p>",
+            f"<p>Conditions: {_esc(fig.conditions)}</p>",
+            *(f"<p class='note'>Note: {_esc(n)}</p>" for n in fig.notes),
+            f"<img alt='Fig. {fig.number}' src='data:image/png;base64,{base64.b64encode(png).decode()}'>",
+            f"<p><a href='{fig.stem}.svg'>SVG</a> &middot; <a href='{fig.stem}.csv'>CSV of the plotted data</a></p>",
+            _check_rows(by_figure[fig.number]) if fig.number in by_figure else
+            "<p class='note'>No quantitative check belongs to this figure.</p>",
+        ]
+    parts += ["<h2 id='other'>Values without a figure</h2>", _check_rows(by_figure.get("", [])), "</body></html>"]
+    path.write_text("\n".join(parts))

@@ -1,0 +1,95 @@
+"""``powerstroke reproduce``: every figure of chapters 4 and 5, the checks, and the HTML report.
+
+Everything is computed first and written last, into a temporary folder beside the target
+that is then moved into place file by file: a run that fails writes nothing, and files in the
+target that powerstroke did not write are left alone.
+"""
+
+from __future__ import annotations
+
+import shutil
+import tempfile
+import time
+from dataclasses import dataclass
+from importlib import metadata, resources
+from pathlib import Path
+
+from ..errors import InputError
+from ..figures.catalog import FIGURES
+from ..figures.data import FigureData, draw, write_csv
+from ..parameters import THESIS, ParameterSet
+from ..validation import ALL_CHECKS, CheckResult, run_checks
+from .html import status, write_report
+
+REPORT = "report.html"
+DECODING_RECORD = "thesis-decoding.md"
+
+
+@dataclass(frozen=True)
+class Reproduction:
+    figures: tuple[FigureData, ...]
+    results: tuple[CheckResult, ...]
+    written: tuple[Path, ...]
+    seconds: float
+
+    def count(self, which: str) -> int:
+        return sum(status(r) == which for r in self.results)
+
+
+def _select(numbers) -> list[str]:
+    if not numbers:
+        return list(FIGURES)
+    unknown = [n for n in numbers if n not in FIGURES]
+    if unknown:
+        raise InputError(f"--figure {', '.join(unknown)}: unknown; the thesis's figures are {', '.join(FIGURES)}")
+    return [n for n in FIGURES if n in numbers]
+
+
+def reproduce(out_dir: Path, params: ParameterSet = THESIS, figures=None, progress=None) -> Reproduction:
+    """Draw the selected figures (default: all 19), run their checks, write the report into ``out_dir``."""
+    out_dir = Path(out_dir)
+    if out_dir.exists() and not out_dir.is_dir():
+        raise InputError(f"--out {out_dir} exists and is not a directory")
+    numbers = _select(figures)
+    start = time.perf_counter()
+    built = []
+    for i, number in enumerate(numbers):
+        if progress:
+            progress(f"Fig. {number}", i, len(numbers))
+        fig = FIGURES[number](params)
+        fig.check_finite()
+        built.append(fig)
+    if progress:
+        progress("checks", len(numbers), len(numbers))
+    checks = [c for c in ALL_CHECKS if c.figure in numbers or (c.figure == "" and figures is None)]
+    results = run_checks(params, checks)
+    meta = {
+        "powerstroke": _version(),
+        "parameters": params.name,
+        "figures": ", ".join(numbers),
+        "date": time.strftime("%Y-%m-%d %H:%M:%S"),
+    }
+
+    out_dir.parent.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory(dir=out_dir.parent, prefix=".powerstroke-") as tmp:
+        staging = Path(tmp)
+        for fig in built:
+            draw(fig, staging / fig.stem)
+            write_csv(fig, staging / f"{fig.stem}.csv", {"powerstroke": meta["powerstroke"], "parameters": params.name})
+        (staging / DECODING_RECORD).write_text(resources.files(__package__).joinpath(DECODING_RECORD).read_text())
+        meta["computed in"] = f"{time.perf_counter() - start:.1f} s (figures and checks, before writing)"
+        write_report(staging / REPORT, built, results, meta)
+        out_dir.mkdir(exist_ok=True)
+        written = []
+        for item in sorted(staging.iterdir()):
+            target = out_dir / item.name
+            shutil.move(str(item), str(target))
+            written.append(target)
+    return Reproduction(tuple(built), tuple(results), tuple(written), time.perf_counter() - start)
+
+
+def _version() -> str:
+    try:
+        return metadata.version("powerstroke")
+    except metadata.PackageNotFoundError:
+        return "unknown (not installed)"

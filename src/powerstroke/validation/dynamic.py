@@ -1,0 +1,187 @@
+"""The dynamic checks of chapter 5 (sections 5.2-5.3) and of Ford, Huxley & Simmons (1977).
+
+Same contract as the steady checks: each names a quantity, the value the thesis or the data
+gives, a tolerance and its reason, and computes its value from simulations. Facts the model
+does not reproduce carry ``known_failure`` with the measured value and the cause; the tests
+mark them strict xfails and the report shows them as known failures.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..analysis.transients import oscillation, rise_time
+from ..experiments import floor_intercept, isovelocity, length_step, load_clamp, tetanus
+from ..model.steady import steady_state
+from ..parameters import ParameterSet
+from .checks import Check, on_figure
+
+FHS = "Ford, Huxley & Simmons 1977"
+FHS_THESIS = "Ford et al. 1977; thesis Sec. 5.1.2, 5.3.1"
+SMALL_STEPS_NM = (-2.0, -1.0, 1.0, 2.0)
+FIG_5_9_LOADS = (1.3, 1.2, 1.1, 0.4, 0.3, 0.2, 0.1)
+LOAD_STEP_LOADS = (0.4, 0.8, 1.2, 1.4)
+ISOVELOCITY_SPEEDS = (-0.95, -0.5, -0.1, 0.1, 0.5, 1.0)  #: [V_m], + = stretch
+
+
+def _step(amplitude, duration=0.2, key="T2", **kw):
+    return lambda p: float(length_step(amplitude, duration, params=p, **kw)[0][key])
+
+
+def _small_step_T2(which):
+    def compute(p):
+        values = [length_step(a, 0.2, params=p)[0]["T2"] for a in SMALL_STEPS_NM]
+        return float(min(values) if which == "min" else max(values))
+    return compute
+
+
+def _phase2_releases(which):
+    def compute(p):
+        values = [length_step(a, 0.2, params=p)[0]["phase2_duration"] for a in (-2.0, -3.0, -4.0)]
+        return float(min(values) if which == "min" else max(values))
+    return compute
+
+
+def _slope_T1(duration, p):
+    """T1 per nm between the -2 and +2 nm steps."""
+    return (length_step(2.0, duration, params=p)[0]["T1"] - length_step(-2.0, duration, params=p)[0]["T1"]) / 4.0
+
+
+def _T1_slope_difference(p):
+    return float(_slope_T1(1.0, p) - _slope_T1(0.2, p))
+
+
+def _T2_versus_T1_change(p):
+    """max over the small steps of |dT2| - |dT1| between 1 ms and 0.2 ms steps (< 0: T2 changes less)."""
+    gaps = []
+    for a in SMALL_STEPS_NM:
+        slow, fast = length_step(a, 1.0, params=p)[0], length_step(a, 0.2, params=p)[0]
+        gaps.append(abs(slow["T2"] - fast["T2"]) - abs(slow["T1"] - fast["T1"]))
+    return float(max(gaps))
+
+
+def _N_s_settle_time(p):
+    """Time after a 3 nm release (0.2 ms) until N_s stays within 2% of its isometric value."""
+    _, r = length_step(-3.0, 0.2, recovery_ms=600.0, params=p)
+    outside = np.nonzero(np.abs(r.N_s / r.N_s[0] - 1) > 0.02)[0]
+    return float(r.t[outside[-1]] - 1.2)
+
+
+def _tetanus_rise(p):
+    r = tetanus(800.0, p)
+    return rise_time(r.t, r.tension / r.T0, 0.9)
+
+
+def _tetanus_x_bar_time(p):
+    r = tetanus(800.0, p)
+    return float(r.t[np.argmax(r.x_bar >= r.x_bar_0 - 0.05)])
+
+
+def load_step_velocity_ratio(load):
+    """Final velocity after a load step (50 mm, mass proportional to load) / chapter 4's at that tension."""
+    def compute(p: ParameterSet):
+        r = load_clamp(load, 400.0, 50.0, params=p)
+        late = r.t > 300.0
+        v = float(np.mean(r.velocity[late]))
+        u = np.linspace(-2.2, 2.1, 4301) * p.V_m / 2.1
+        s = steady_state(u, params=p)
+        branch = u < 0 if load < 1.0 else u > 0
+        v_steady = float(np.interp(load, s.tension_external[branch] / p.T0, u[branch]))
+        return v / v_steady
+    return compute
+
+
+def fig_5_9_run(load, p):
+    return load_clamp(load, 300.0, 10.0, ramp_ms=4.5, mass=0.05, params=p)
+
+
+def _persistent_count(p):
+    return float(sum(oscillation(r.t, r.tension / r.T0, 6.0)["persistent"]
+                     for r in (fig_5_9_run(load, p) for load in FIG_5_9_LOADS)))
+
+
+def _isovelocity_ratio(u):
+    def compute(p):
+        r = isovelocity(u * p.V_m, 1500.0, p, tension_floor=0.0)
+        return float(r.tension[-1] / steady_state([u * p.V_m], params=p).tension_external[0])
+    return compute
+
+
+def _warm_minus_cold(key):
+    def compute(p):
+        cold = length_step(-4.0, 0.2, temperature_C=p.temperature_ref, params=p)[0][key]
+        warm = length_step(-4.0, 0.2, temperature_C=p.temperature_warm, params=p)[0][key]
+        return float(warm - cold)
+    return compute
+
+
+T1_ZERO = "an intercept bisected to 0.05 nm; +/-1 nm is the issue's bound on a feature read off FHS Fig. 13"
+STRETCH = ("after a 2 nm stretch x_bar takes 7.2 ms to return: the lengthening phi of Eq. 5.10 with the "
+           "provisional constants gives D -> 1 near x_bar_0 (docs/thesis-decoding.md section 8)")
+T2_ZERO = ("T2 after a 13.5 nm release is 0.25 T0: N_s does not collapse while the fibre is held at the "
+           "1% floor (docs/thesis-decoding.md section 8)")
+
+DYNAMIC_CHECKS: tuple[Check, ...] = (
+    # --- Sec. 5.1-5.2 without a figure: isovelocity steady states and the tetanus ---
+    *on_figure("",
+        *(Check(f"isovelocity tension at {u:+g} V_m / chapter 4's", 1.0, _isovelocity_ratio(u), 0.01, "rel",
+                "thesis Sec. 5.1 (the same F and G as chapter 4)", "the issue's 1%; 1500 ms ramps settle to 1e-4")
+          for u in ISOVELOCITY_SPEEDS),
+        Check("tetanus rise time to 90% [ms]", 200.0, _tetanus_rise, 0.3, "rel", "thesis Sec. 5.2",
+              "'a 200 ms rise time' without saying which fraction counts as risen; 30% covers t80-t95"),
+        Check("x_bar reaches x_bar_0 after activation [ms] <=", 8.0, _tetanus_x_bar_time, 0, "max",
+              "thesis Sec. 5.2", "x_bar relaxes in a few ms while N_s rises"),
+        Check("N_s settles after a 3 nm release [ms] >=", 100.0, _N_s_settle_time, 0, "min", "thesis Sec. 5.3.1",
+              "'about 200 ms'; 100-400 ms"),
+        Check("N_s settles after a 3 nm release [ms] <=", 400.0, _N_s_settle_time, 0, "max", "thesis Sec. 5.3.1",
+              "'about 200 ms'; 100-400 ms"),
+    ),
+    # --- Fig. 5.1: T1 and T2 for 0.2 ms steps ---
+    *on_figure("5.1",
+        Check("release at which T1 reaches zero, 0.2 ms steps [nm]", 6.0, lambda p: floor_intercept(0.2, p), 1.0,
+              "abs", FHS_THESIS, T1_ZERO),
+        Check("min T2 for |step| <= 2 nm, 0.2 ms [T0] >=", 0.85, _small_step_T2("min"), 0, "min", FHS,
+              "T2 stays near T0 for small steps; the issue allows 0.85-1.2"),
+        Check("max T2 for |step| <= 2 nm, 0.2 ms [T0] <=", 1.2, _small_step_T2("max"), 0, "max", FHS,
+              "T2 stays near T0 for small steps; the issue allows 0.85-1.2"),
+        Check("T2 after a 13.5 nm release, 0.2 ms [T0] <", 0.1, _step(-13.5), 0, "max", "thesis Sec. 3.2.4, 5.3.1",
+              "T2 falls to about zero near one working stroke", known_failure=T2_ZERO),
+    ),
+    # --- Fig. 5.2: time courses of 0.2 ms steps ---
+    *on_figure("5.2",
+        Check("phase 2 after 2-4 nm releases [ms] >=", 2.0, _phase2_releases("min"), 0, "min", FHS, "2-5 ms"),
+        Check("phase 2 after 2-4 nm releases [ms] <=", 5.0, _phase2_releases("max"), 0, "max", FHS, "2-5 ms"),
+        Check("phase 2 after a 2 nm stretch [ms] >=", 2.0, _step(2.0, key="phase2_duration"), 0, "min", FHS, "2-5 ms"),
+        Check("phase 2 after a 2 nm stretch [ms] <=", 5.0, _step(2.0, key="phase2_duration"), 0, "max", FHS, "2-5 ms",
+              known_failure=STRETCH),
+    ),
+    # --- Fig. 5.3: 1 ms and 0.1 ms steps ---
+    *on_figure("5.3",
+        Check("release at which T1 reaches zero, 0.1 ms steps [nm]", 4.0, lambda p: floor_intercept(0.1, p), 1.0,
+              "abs", FHS_THESIS, T1_ZERO),
+        Check("T1 slope, 1 ms minus 0.2 ms steps [T0/nm] <", 0.0, _T1_slope_difference, 0, "max", FHS,
+              "T1 is flatter for slower steps"),
+        Check("max over |step| <= 2 nm of |dT2| - |dT1|, 1 vs 0.2 ms [T0] <", 0.0, _T2_versus_T1_change, 0, "max",
+              FHS, "T2 is nearly independent of step speed; T1 is not"),
+    ),
+    # --- Fig. 5.9: 4.5 ms load ramps ---
+    *on_figure("5.9",
+        Check("loads of Fig. 5.9 that oscillate without settling >=", 1.0, _persistent_count, 0, "min",
+              "thesis Sec. 5.3.2", "'oscillate without settling' for at least one load"),
+        Check("loads of Fig. 5.9 that oscillate without settling <=", 6.0, _persistent_count, 0, "max",
+              "thesis Sec. 5.3.2", "and not for all: the others settle"),
+    ),
+    # --- Fig. 5.10: load steps settle on the force-velocity relation ---
+    *on_figure("5.10",
+        *(Check(f"velocity after a load step to {load:g} T0 / chapter 4's", 1.0, load_step_velocity_ratio(load), 0.05,
+                "rel", "thesis Sec. 5.3.2, Fig. 5.10", "the issue's 5%")
+          for load in LOAD_STEP_LOADS),
+    ),
+    # --- Fig. 5.12: temperature ---
+    *on_figure("5.12",
+        Check("T2 at 8.1 C minus T2 at 1 C, 4 nm release [T0] >", 0.0, _warm_minus_cold("T2"), 0, "min",
+              "thesis Sec. 5.3.3", "a warmer fibre gives a larger T2"),
+        Check("phase 2 at 8.1 C minus at 1 C, 4 nm release [ms] <", 0.0, _warm_minus_cold("phase2_duration"), 0,
+              "max", "thesis Sec. 5.3.3", "and recovers faster"),
+    ),
+)
