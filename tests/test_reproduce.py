@@ -1,0 +1,80 @@
+"""`powerstroke reproduce`: all 19 figures, their CSVs and the report, whose pass/fail table is
+the validation list's (the same `run_checks` the validation tests assert on)."""
+
+import csv
+import re
+
+import pytest
+
+from powerstroke.cli import main
+from powerstroke.errors import NumericalError
+from powerstroke.figures import catalog
+from powerstroke.report import reproduce
+from powerstroke.report.html import status
+from powerstroke.validation import ALL_CHECKS, run_checks
+
+THESIS_FIGURES = [f"4.{i}" for i in range(2, 9)] + [f"5.{i}" for i in range(1, 13)]
+
+
+@pytest.fixture(scope="module")
+def full_run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("reproduce")
+    return out, reproduce(out)
+
+
+def test_catalog_is_the_thesis_list():
+    assert list(catalog.FIGURES) == THESIS_FIGURES
+
+
+def test_every_figure_is_written_with_its_csv(full_run):
+    out, r = full_run
+    for fig in r.figures:
+        for suffix in (".png", ".svg", ".csv"):
+            assert (out / f"{fig.stem}{suffix}").stat().st_size > 0
+        with open(out / f"{fig.stem}.csv") as fh:
+            rows = list(csv.DictReader(line for line in fh if not line.startswith("#")))
+        plotted = sum(len(s.x) for panel in fig.panels for s in panel.series)
+        assert len(rows) == plotted  # the CSV holds exactly what is drawn, point for point
+    assert len(r.figures) == 19
+    assert (out / "report.html").exists() and (out / "thesis-decoding.md").stat().st_size > 1000
+
+
+def test_report_table_is_the_validation_list(full_run):
+    """The report renders every check once, with the status `run_checks` gives it here."""
+    out, r = full_run
+    assert [x.check.name for x in r.results] == [c.name for c in ALL_CHECKS]
+    fresh = {x.check.name: status(x) for x in run_checks(checks=ALL_CHECKS)}
+    assert {x.check.name: status(x) for x in r.results} == fresh
+    text = (out / "report.html").read_text()
+    summary = re.search(r"<b>(\d+)</b> checks pass, <b>(\d+)</b> fail, <b>(\d+)</b> are known", text)
+    statuses = list(fresh.values())
+    assert tuple(map(int, summary.groups())) == (statuses.count("pass"), statuses.count("fail"), statuses.count("known"))
+    for number in THESIS_FIGURES:
+        assert f"id='fig{number}'" in text
+
+
+def test_a_figure_subset_and_bad_input(tmp_path, capsys):
+    assert main(["reproduce", "--out", str(tmp_path / "a"), "--figure", "4.3"]) == 0
+    assert sorted(p.name for p in (tmp_path / "a").iterdir()) == [
+        "fig_4_3.csv", "fig_4_3.png", "fig_4_3.svg", "report.html", "thesis-decoding.md"]
+    assert main(["reproduce", "--out", str(tmp_path / "b"), "--figure", "4.1"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.count("\n") == 0 and "4.1" in err and "5.12" in err
+    (tmp_path / "file").write_text("x")
+    assert main(["reproduce", "--out", str(tmp_path / "file"), "--figure", "4.3"]) == 2
+    assert not (tmp_path / "b").exists()
+
+
+def test_a_failure_writes_nothing(tmp_path, monkeypatch):
+    """A numerical failure in any figure leaves the output folder untouched."""
+    def broken(p):
+        raise NumericalError("solver failure (test)")
+
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "mine.txt").write_text("keep")
+    monkeypatch.setitem(catalog.FIGURES, "4.4", broken)
+    with pytest.raises(NumericalError):
+        reproduce(out, figures=["4.3", "4.4"])
+    assert [p.name for p in out.iterdir()] == ["mine.txt"]
+    assert not any(p.name.startswith(".powerstroke-") for p in tmp_path.iterdir())
