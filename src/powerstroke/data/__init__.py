@@ -12,3 +12,11 @@ def load_reference(name: str) -> list[dict[str, str]]:
     text = resources.files(__name__).joinpath(name).read_text()
     lines = [line for line in text.splitlines() if line.strip() and not line.startswith("#")]
     return list(csv.DictReader(io.StringIO("\n".join(lines))))
+
+
+def fhs_feature(feature: str, step_duration_ms: float = 0.2) -> tuple[float, float, str]:
+    """A characteristic point of Ford, Huxley & Simmons (1977): (value, tolerance, provenance)."""
+    for row in load_reference("ford1977_features.csv"):
+        if row["feature"] == feature and float(row["step_duration_ms"]) == step_duration_ms:
+            return float(row["value"]), float(row["tolerance"]), row["provenance"]
+    raise KeyError(f"no FHS feature {feature!r} for {step_duration_ms:g} ms steps in ford1977_features.csv")

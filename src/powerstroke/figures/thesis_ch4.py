@@ -38,13 +38,20 @@ def fig_4_2(p: ParameterSet) -> FigureData:
     corners = load_reference("gordon1966_corners.csv")
     gx = np.array([float(r["sarcomere_length_um"]) for r in corners])
     gy = np.array([float(r["relative_tension"]) for r in corners])
+    kermor = load_reference("gordon1966_kermor.csv")
+    plateau = [r for r in kermor if r["kind"] == "plateau"]
+    estimate = [r for r in kermor if r["kind"] == "est"]
     return FigureData(
         "4.2", "The predicted muscle tension-length relation. The dotted line represents the averaged data from "
         "Gordon et al. (1966).",
-        f"isometric, pCa 4.5, [ATP] 5 mM; Eq. 4.9 with X = sarcomere length / 4",
+        "isometric, pCa 4.5, [ATP] 5 mM; Eq. 4.9 with X = sarcomere length / 4",
         (Panel("sarcomere length [um]", "tension / T0", (
             Series("powerstroke, Eq. 4.9", sl, tension, "thick"),
             Series("Gordon et al. 1966 (corners, data/gordon1966_corners.csv)", gx, gy, "dotted", "tab:blue"),
+            Series("Gordon et al. 1966 plateau values (KerMor table)", [float(r["sl_um"]) for r in plateau],
+                   [float(r["tension_pct"]) / 100 for r in plateau], "squares", "tab:blue"),
+            Series("rough estimates (KerMor table, not data)", [float(r["sl_um"]) for r in estimate],
+                   [float(r["tension_pct"]) / 100 for r in estimate], "dots", "0.6"),
         ), hlines=(0.0,)),),
         ("the printed A02 puts the zeros at 1.22 and 3.60 um (Gordon: 1.27 and 3.65 um); see the decoding record",),
     )

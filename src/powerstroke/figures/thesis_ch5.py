@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..data import fhs_feature
 from ..experiments import HOLD_BEFORE_MS, length_step, load_clamp, step_ladder
 from ..model.steady import steady_state
 from ..parameters import ParameterSet
@@ -18,7 +19,7 @@ from .data import FigureData, Panel, Series
 LADDER_NM = tuple(float(a) for a in np.arange(-14.0, 4.01, 0.5) if a != 0.0)  #: FHS 1977 Fig. 13's range
 FAST_LADDER_NM = tuple(float(a) for a in np.arange(-5.0, 3.01, 0.25) if a != 0.0)  #: Fig. 5.6: "3 nm to -5 nm"
 STEP = "from the isometric tetanus (pCa 4.5, [ATP] 5 mM, SL 2.1 um), 1% T0 floor"
-FHS_POINTS = "Ford et al. 1977 characteristic point (data README; no digitised curve exists)"
+FHS_POINTS = "Ford et al. 1977 characteristic point (data/ford1977_features.csv)"
 COLORS = ("k", "tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple", "tab:brown", "tab:pink", "tab:gray",
           "tab:olive", "tab:cyan")
 TIME_WINDOW_MS = (-0.5, 15.0)  #: of the step time courses, from the start of the step
@@ -32,6 +33,16 @@ def _ladder_series(amplitudes, duration, p, temperature=None, line="thin", tag="
 
 def _fact(label, x, y, xerr=0.0):
     return Series(label, [x], [y], "crosses", "tab:red", xerr=xerr)
+
+
+def _t1_zero(duration, label):
+    value, tol, _ = fhs_feature("t1_zero_release", duration)
+    return _fact(f"T1 = 0 at -{value:g} +/- {tol:g} nm ({label}): {FHS_POINTS}", -value, 0.0, tol)
+
+
+def _t2_zero():
+    value, tol, _ = fhs_feature("t2_zero_release", 0.2)
+    return _fact(f"T2 near 0 for releases of {value - tol:g}-{value + tol:g} nm: {FHS_POINTS}", -value, 0.0, tol)
 
 
 def _ladder_panel(series):
@@ -59,8 +70,7 @@ def fig_5_1(p: ParameterSet) -> FigureData:
         "are the experimental data from Ford et al. (1977).",
         f"0.2 ms fifth-order length steps {STEP}; 1 C",
         (_ladder_panel((*_ladder_series(LADDER_NM, 0.2, p),
-                        _fact(f"T1 = 0 at -6 +/- 1 nm: {FHS_POINTS}", -6.0, 0.0, 1.0),
-                        _fact(f"T2 near 0 for releases of 13-14 nm: {FHS_POINTS}", -13.5, 0.0, 0.5))),),
+                        _t1_zero(0.2, "0.2 ms steps"), _t2_zero())),),
     )
 
 
@@ -81,8 +91,7 @@ def fig_5_3(p: ParameterSet) -> FigureData:
         f"1 ms and 0.1 ms length steps {STEP}; 1 C",
         (_ladder_panel((*_ladder_series(LADDER_NM, 1.0, p, tag=", 1 ms"),
                         *_ladder_series(LADDER_NM, 0.1, p, line="dotted", tag=", 0.1 ms"),
-                        _fact(f"T1 = 0 at -4 +/- 1 nm for 0.1 ms steps: thesis Sec. 5.3.1 and {FHS_POINTS}",
-                              -4.0, 0.0, 1.0))),),
+                        _t1_zero(0.1, "0.1 ms steps"))),),
         ("Ford et al.'s 1 ms data are known only as features (T1 flatter than for 0.2 ms, T2 nearly unchanged); "
          "they are checked, not drawn",),
     )
@@ -114,7 +123,7 @@ def fig_5_6(p: ParameterSet) -> FigureData:
         "The dots are the experimental data for T1 and T2 with 0.2 ms duration from Ford et al. (1977).",
         f"0.01 ms length steps from 3 to -5 nm {STEP}; 1 C",
         (_ladder_panel((*_ladder_series(FAST_LADDER_NM, 0.01, p),
-                        _fact(f"T1 = 0 at -6 +/- 1 nm for 0.2 ms steps: {FHS_POINTS}", -6.0, 0.0, 1.0))),),
+                        _t1_zero(0.2, "0.2 ms steps"))),),
     )
 
 
@@ -202,7 +211,7 @@ def fig_5_11(p: ParameterSet) -> FigureData:
         f"0.2 ms length steps {STEP}; {warm:g} C (Sc1 = {p.Sc1:g}, Sc2 = {p.Sc2:g}) and, dotted, {cold:g} C",
         (_ladder_panel((*_ladder_series(LADDER_NM, 0.2, p, temperature=warm, tag=f", {warm:g} C"),
                         *_ladder_series(LADDER_NM, 0.2, p, temperature=cold, line="dotted", tag=f", {cold:g} C"),
-                        _fact(f"T1 = 0 at -6 +/- 1 nm (0-3 C): {FHS_POINTS}", -6.0, 0.0, 1.0))),),
+                        _t1_zero(0.2, "0.2 ms steps, 0-3 C"))),),
         ("T1 and T2 are relative to the isometric tension at each temperature; the 1 C ladder is added for "
          "comparison",),
     )

@@ -11,13 +11,13 @@ from __future__ import annotations
 import numpy as np
 
 from ..analysis.transients import oscillation, rise_time
+from ..data import fhs_feature
 from ..experiments import floor_intercept, isovelocity, length_step, load_clamp, tetanus
 from ..model.steady import steady_state
 from ..parameters import ParameterSet
 from .checks import Check, on_figure
 
 FHS = "Ford, Huxley & Simmons 1977"
-FHS_THESIS = "Ford et al. 1977; thesis Sec. 5.1.2, 5.3.1"
 SMALL_STEPS_NM = (-2.0, -1.0, 1.0, 2.0)
 FIG_5_9_LOADS = (1.3, 1.2, 1.1, 0.4, 0.3, 0.2, 0.1)
 LOAD_STEP_LOADS = (0.4, 0.8, 1.2, 1.4)
@@ -116,6 +116,11 @@ def _warm_minus_cold(key):
 
 
 T1_ZERO = "an intercept bisected to 0.05 nm; +/-1 nm is the issue's bound on a feature read off FHS Fig. 13"
+T1_ZERO_02, T1_TOL_02, _ = fhs_feature("t1_zero_release", 0.2)
+T1_ZERO_01, T1_TOL_01, _ = fhs_feature("t1_zero_release", 0.1)
+T2_ZERO_RELEASE = fhs_feature("t2_zero_release", 0.2)[0]
+PHASE2 = (fhs_feature("phase2_min")[0], fhs_feature("phase2_max")[0])
+FHS_DATA = "data/ford1977_features.csv"
 STRETCH = ("after a 2 nm stretch x_bar takes 7.2 ms to return: the lengthening phi of Eq. 5.10 with the "
            "provisional constants gives D -> 1 near x_bar_0 (docs/thesis-decoding.md section 8)")
 T2_ZERO = ("T2 after a 13.5 nm release is 0.25 T0: N_s does not collapse while the fibre is held at the "
@@ -138,27 +143,29 @@ DYNAMIC_CHECKS: tuple[Check, ...] = (
     ),
     # --- Fig. 5.1: T1 and T2 for 0.2 ms steps ---
     *on_figure("5.1",
-        Check("release at which T1 reaches zero, 0.2 ms steps [nm]", 6.0, lambda p: floor_intercept(0.2, p), 1.0,
-              "abs", FHS_THESIS, T1_ZERO),
+        Check("release at which T1 reaches zero, 0.2 ms steps [nm]", T1_ZERO_02, lambda p: floor_intercept(0.2, p),
+              T1_TOL_02, "abs", FHS_DATA, T1_ZERO),
         Check("min T2 for |step| <= 2 nm, 0.2 ms [T0] >=", 0.85, _small_step_T2("min"), 0, "min", FHS,
               "T2 stays near T0 for small steps; the issue allows 0.85-1.2"),
         Check("max T2 for |step| <= 2 nm, 0.2 ms [T0] <=", 1.2, _small_step_T2("max"), 0, "max", FHS,
               "T2 stays near T0 for small steps; the issue allows 0.85-1.2"),
-        Check("T2 after a 13.5 nm release, 0.2 ms [T0] <", 0.1, _step(-13.5), 0, "max", "thesis Sec. 3.2.4, 5.3.1",
+        Check(f"T2 after a {T2_ZERO_RELEASE:g} nm release, 0.2 ms [T0] <", 0.1, _step(-T2_ZERO_RELEASE), 0, "max",
+              FHS_DATA,
               "T2 falls to about zero near one working stroke", known_failure=T2_ZERO),
     ),
     # --- Fig. 5.2: time courses of 0.2 ms steps ---
     *on_figure("5.2",
-        Check("phase 2 after 2-4 nm releases [ms] >=", 2.0, _phase2_releases("min"), 0, "min", FHS, "2-5 ms"),
-        Check("phase 2 after 2-4 nm releases [ms] <=", 5.0, _phase2_releases("max"), 0, "max", FHS, "2-5 ms"),
-        Check("phase 2 after a 2 nm stretch [ms] >=", 2.0, _step(2.0, key="phase2_duration"), 0, "min", FHS, "2-5 ms"),
-        Check("phase 2 after a 2 nm stretch [ms] <=", 5.0, _step(2.0, key="phase2_duration"), 0, "max", FHS, "2-5 ms",
-              known_failure=STRETCH),
+        Check("phase 2 after 2-4 nm releases [ms] >=", PHASE2[0], _phase2_releases("min"), 0, "min", FHS_DATA, "2-5 ms"),
+        Check("phase 2 after 2-4 nm releases [ms] <=", PHASE2[1], _phase2_releases("max"), 0, "max", FHS_DATA, "2-5 ms"),
+        Check("phase 2 after a 2 nm stretch [ms] >=", PHASE2[0], _step(2.0, key="phase2_duration"), 0, "min", FHS_DATA,
+              "2-5 ms"),
+        Check("phase 2 after a 2 nm stretch [ms] <=", PHASE2[1], _step(2.0, key="phase2_duration"), 0, "max", FHS_DATA,
+              "2-5 ms", known_failure=STRETCH),
     ),
     # --- Fig. 5.3: 1 ms and 0.1 ms steps ---
     *on_figure("5.3",
-        Check("release at which T1 reaches zero, 0.1 ms steps [nm]", 4.0, lambda p: floor_intercept(0.1, p), 1.0,
-              "abs", FHS_THESIS, T1_ZERO),
+        Check("release at which T1 reaches zero, 0.1 ms steps [nm]", T1_ZERO_01, lambda p: floor_intercept(0.1, p),
+              T1_TOL_01, "abs", FHS_DATA, T1_ZERO),
         Check("T1 slope, 1 ms minus 0.2 ms steps [T0/nm] <", 0.0, _T1_slope_difference, 0, "max", FHS,
               "T1 is flatter for slower steps"),
         Check("max over |step| <= 2 nm of |dT2| - |dT1|, 1 vs 0.2 ms [T0] <", 0.0, _T2_versus_T1_change, 0, "max",
