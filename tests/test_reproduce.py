@@ -53,6 +53,18 @@ def test_report_table_is_the_validation_list(full_run):
         assert f"id='fig{number}'" in text
 
 
+def test_report_tabulates_the_re_identification(full_run):
+    """Every identification group appears in the report's fit table (run, or said why not)."""
+    from powerstroke.fitting.groups import GROUPS
+
+    out, _ = full_run
+    text = (out / "report.html").read_text()
+    section = text[text.index("id='fits'"):]
+    for name in GROUPS:
+        assert f"<td>{name}</td>" in section
+    assert (out / "fitting.md").stat().st_size > 1000
+
+
 def test_a_figure_subset_and_bad_input(tmp_path, capsys):
     assert main(["reproduce", "--out", str(tmp_path / "a"), "--figure", "4.3"]) == 0
     assert sorted(p.name for p in (tmp_path / "a").iterdir()) == [

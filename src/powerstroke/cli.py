@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 
 from .errors import InputError, PowerstrokeError
+from .fitting.command import add_fit_parser, run_fit
 from .parameters import THESIS, ParameterSet, load_parameter_file
 from .parameters.overrides import parse_assignments
 from .units import to_internal
@@ -75,6 +76,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     params = sub.add_parser("params", help="list the parameter set with units, sources and bounds")
     _add_parameter_options(params)
+    add_fit_parser(sub)  # it carries its own --params/--set
     return parser
 
 
@@ -207,7 +209,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         args = build_parser().parse_args(argv)
         commands = {"steady": _run_steady, "run": _run_protocol, "steps": _run_steps, "reproduce": _run_reproduce,
-                    "params": _run_params}
+                    "params": _run_params, "fit": run_fit}
         return commands[args.command](args)
     except PowerstrokeError as err:
         print(f"powerstroke: error: {err}", file=sys.stderr)

@@ -2,6 +2,6 @@
 
 from ._spec import Parameter, ParameterSet
 from .overrides import load_parameter_file
-from .thesis import SPECS, THESIS, thesis_parameters
+from .thesis import SPECS, THESIS, THESIS_PRINTED, thesis_parameters
 
-__all__ = ["Parameter", "ParameterSet", "SPECS", "THESIS", "thesis_parameters", "load_parameter_file"]
+__all__ = ["Parameter", "ParameterSet", "SPECS", "THESIS", "THESIS_PRINTED", "thesis_parameters", "load_parameter_file"]

@@ -43,6 +43,33 @@ def _check_rows(results: list[CheckResult]) -> str:
             "<th>source</th><th>tolerance: reason</th></tr>" + "".join(rows) + "</table>")
 
 
+def fit_section(fits) -> str:
+    """The re-identification table: each group's estimates beside the printed values.
+
+    ``fits``: (group name, FitResult or None, note) in order; None when the group was not run.
+    """
+    rows = []
+    for name, fit, note in fits:
+        if fit is None:
+            rows.append(f"<tr><td>{_esc(name)}</td><td colspan='6' class='note'>{_esc(note)}</td></tr>")
+            continue
+        for i, par in enumerate(fit.names):
+            dev = fit.deviation[i]
+            flag = fit.identifiability[i] if fit.not_identifiable[i] else ""
+            big = abs(dev) > 0.10
+            rows.append(
+                f"<tr><td>{_esc(name) if i == 0 else ''}</td><td>{_esc(par)} [{_esc(fit.units[i])}]</td>"
+                f"<td>{fit.estimates[i]:.4g}</td><td>{fit.standard_errors[i]:.2g}</td><td>{fit.printed[i]:.4g}</td>"
+                f"<td>{'<b>' if big else ''}{100 * dev:+.1f}%{'</b>' if big else ''}</td><td>{_esc(flag)}</td></tr>")
+    return ("<h2 id='fits'>Re-identification from the reference data</h2>"
+            "<p>Each thesis group refitted (Levenberg-Marquardt, <code>powerstroke fit</code>) to the bundled "
+            "reference data, starting from the thesis's values. Deviations above 10% are in bold; each is "
+            "explained in <a href='fitting.md'>the fitting record</a> (section 'Deviations above 10 %'). "
+            "The SEs of feature fits scale with the assumed tolerances.</p>"
+            "<table><tr><th>group</th><th>parameter</th><th>estimate</th><th>SE</th><th>printed</th>"
+            "<th>deviation</th><th>not identifiable</th></tr>" + "".join(rows) + "</table>")
+
+
 def _counts(results: list[CheckResult]) -> dict[str, int]:
     counts = dict.fromkeys(STATUS_TEXT, 0)
     for r in results:

@@ -19,10 +19,13 @@ from ..figures.catalog import FIGURES
 from ..figures.data import FigureData, draw, write_csv
 from ..parameters import THESIS, ParameterSet
 from ..validation import ALL_CHECKS, CheckResult, run_checks
-from .html import status, write_report
+from .html import fit_section, status, write_report
 
 REPORT = "report.html"
-DECODING_RECORD = "thesis-decoding.md"
+RECORDS = ("thesis-decoding.md", "fitting.md")  #: copied beside the report (symlinks into docs/)
+#: too slow for the report's time budget (about 30 s): recorded in the decoding record instead
+NOT_RERUN = {"length-steps": "not rerun here (about 30 s of simulations): run `powerstroke fit length-steps`; "
+             "the result is recorded in thesis-decoding.md section 11"}
 
 
 @dataclass(frozen=True)
@@ -63,6 +66,7 @@ def reproduce(out_dir: Path, params: ParameterSet = THESIS, figures=None, progre
         progress("checks", len(numbers), len(numbers))
     checks = [c for c in ALL_CHECKS if c.figure in numbers or (c.figure == "" and figures is None)]
     results = run_checks(params, checks)
+    fits = _refits(params, progress) if figures is None else []
     meta = {
         "powerstroke": _version(),
         "parameters": params.name,
@@ -76,9 +80,10 @@ def reproduce(out_dir: Path, params: ParameterSet = THESIS, figures=None, progre
         for fig in built:
             draw(fig, staging / fig.stem)
             write_csv(fig, staging / f"{fig.stem}.csv", {"powerstroke": meta["powerstroke"], "parameters": params.name})
-        (staging / DECODING_RECORD).write_text(resources.files(__package__).joinpath(DECODING_RECORD).read_text())
-        meta["computed in"] = f"{time.perf_counter() - start:.1f} s (figures and checks, before writing)"
-        write_report(staging / REPORT, built, results, meta)
+        for record in RECORDS:
+            (staging / record).write_text(resources.files(__package__).joinpath(record).read_text())
+        meta["computed in"] = f"{time.perf_counter() - start:.1f} s (figures, checks and fits, before writing)"
+        write_report(staging / REPORT, built, results, meta, [fit_section(fits)] if fits else [])
         out_dir.mkdir(exist_ok=True)
         written = []
         for item in sorted(staging.iterdir()):
@@ -86,6 +91,27 @@ def reproduce(out_dir: Path, params: ParameterSet = THESIS, figures=None, progre
             shutil.move(str(item), str(target))
             written.append(target)
     return Reproduction(tuple(built), tuple(results), tuple(written), time.perf_counter() - start)
+
+
+def _refits(params: ParameterSet, progress=None):
+    """Every identification group on its reference data: (group, FitResult or None, note)."""
+    from ..fitting.core import FitNotConverged
+    from ..fitting.groups import GROUPS
+
+    fits = []
+    for name, group in GROUPS.items():
+        if progress:
+            progress(f"fit {name}", 0, 1)
+        if group.needs_data:
+            fits.append((name, None, "no reference data is bundled (docs/fitting.md)"))
+        elif name in NOT_RERUN:
+            fits.append((name, None, NOT_RERUN[name]))
+        else:
+            try:
+                fits.append((name, group.fit(params=params), ""))
+            except FitNotConverged as err:
+                fits.append((name, None, f"did not converge: {err}"))
+    return fits
 
 
 def _version() -> str:

@@ -121,8 +121,6 @@ T1_ZERO_01, T1_TOL_01, _ = fhs_feature("t1_zero_release", 0.1)
 T2_ZERO_RELEASE = fhs_feature("t2_zero_release", 0.2)[0]
 PHASE2 = (fhs_feature("phase2_min")[0], fhs_feature("phase2_max")[0])
 FHS_DATA = "data/ford1977_features.csv"
-STRETCH = ("after a 2 nm stretch x_bar takes 7.2 ms to return: the lengthening phi of Eq. 5.10 with the "
-           "provisional constants gives D -> 1 near x_bar_0 (docs/thesis-decoding.md section 8)")
 T2_ZERO = ("T2 after a 13.5 nm release is 0.25 T0: N_s does not collapse while the fibre is held at the "
            "1% floor (docs/thesis-decoding.md section 8)")
 
@@ -160,7 +158,7 @@ DYNAMIC_CHECKS: tuple[Check, ...] = (
         Check("phase 2 after a 2 nm stretch [ms] >=", PHASE2[0], _step(2.0, key="phase2_duration"), 0, "min", FHS_DATA,
               "2-5 ms"),
         Check("phase 2 after a 2 nm stretch [ms] <=", PHASE2[1], _step(2.0, key="phase2_duration"), 0, "max", FHS_DATA,
-              "2-5 ms", known_failure=STRETCH),
+              "2-5 ms; with the printed A92, A94, A95_low it is 7.2 ms (re-identified, decoding record section 11)"),
     ),
     # --- Fig. 5.3: 1 ms and 0.1 ms steps ---
     *on_figure("5.3",

@@ -1,0 +1,252 @@
+"""``powerstroke fit GROUP``: the identification groups from the command line.
+
+    powerstroke fit GROUP [--data FILE.csv] [--fit NAME ...] [--start NAME=VALUE ...] [--out DIR]
+                          [--max-evaluations N] [--params FILE.toml] [--set NAME=VALUE]
+
+GROUP is one of ``groups.GROUPS`` or ``all`` (every group on its reference data). Prints a
+table (estimate, SE, printed thesis value, deviation, flag); with ``--out`` writes
+``fit_<group>.json``, ``residuals_<group>.csv``, ``residuals_<group>.png`` and
+``parameters_<group>.toml`` (a ``--params`` file for steady/run/steps). Exit codes follow
+cli.py: input errors propagate as PowerstrokeError (cli.main prints one line, exit 2); a fit
+that does not converge prints one line and gives exit code 1.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import InputError
+from ..parameters import THESIS, ParameterSet, load_parameter_file
+from ..parameters.overrides import parse_assignments
+from .core import FitNotConverged, FitResult
+from .groups import GROUPS, Group
+from .userdata import read_user_csv
+
+ALL = "all"
+
+
+def add_fit_parser(subparsers) -> argparse.ArgumentParser:
+    """Add the ``fit`` sub-command to an argparse ``subparsers`` object; returns its parser."""
+    fit = subparsers.add_parser(
+        "fit", help="identify a group of constants by Levenberg-Marquardt (Sec. 4.5), on reference or your data",
+        description="Fit one identification group of Sec. 4.5 (or all of them on their reference data).",
+    )
+    fit.add_argument("group", choices=[*GROUPS, ALL], metavar="GROUP",
+                     help=f"one of {', '.join(GROUPS)}, or {ALL} (every group on its reference data)")
+    fit.add_argument("--data", type=Path, metavar="FILE.csv",
+                     help="your measurements: a CSV whose header names columns with units in brackets, "
+                     "e.g. 'sarcomere_length [um], tension [T0]' (see docs/fitting.md)")
+    fit.add_argument("--fit", nargs="+", action="extend", metavar="NAME",
+                     help="parameters to fit (default: the group's own)")
+    fit.add_argument("--start", nargs="+", action="extend", default=[], metavar="NAME=VALUE",
+                     help='starting value with its unit, e.g. --start "A02_short=2e9 cm^-2"')
+    fit.add_argument("--out", type=Path, metavar="DIR",
+                     help="write fit_<group>.json, residuals_<group>.csv/.png and parameters_<group>.toml")
+    fit.add_argument("--max-evaluations", type=int, default=None, metavar="N",
+                     help="stop each optimiser after N function evaluations (scipy's max_nfev, Jacobian "
+                     "evaluations not counted); a fit stopped there has not converged")
+    fit.add_argument("--params", type=Path, metavar="FILE.toml", help="TOML file of parameter overrides (the base set)")
+    fit.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                     help='override one parameter of the base set, with its unit, e.g. --set "V_m=2.1 um/s"')
+    return fit
+
+
+def run_fit(args) -> int:
+    """Run ``powerstroke fit``; 0 on success, 1 if a fit did not converge (input errors raise)."""
+    base = _base_parameters(args)
+    if args.max_evaluations is not None and args.max_evaluations < 1:
+        raise InputError(f"--max-evaluations {args.max_evaluations}: must be a positive number of evaluations")
+    if args.out is not None and args.out.exists() and not args.out.is_dir():
+        raise InputError(f"--out {args.out} exists and is not a directory")
+    if args.group == ALL:
+        if args.data is not None or args.fit or args.start:
+            raise InputError("fit all runs every group on its reference data; --data, --fit and --start need one GROUP")
+        jobs = [(g, None, None, {}) for g in GROUPS.values()]
+    else:
+        group = GROUPS[args.group]
+        data = None
+        if args.data is not None:
+            if group.data_kind is None:
+                raise InputError(f"fit {group.name}: this group is fitted against the model's own cycle, not user data")
+            data = read_user_csv(args.data, kind=group.data_kind)
+        names = tuple(args.fit) if args.fit else None
+        jobs = [(group, data, names, _starts(args.start, base))]
+
+    status = 0
+    results = []
+    for group, data, names, start in jobs:
+        if data is None and group.needs_data:
+            if args.group == ALL:
+                print(f"{group.name}: skipped, no reference data is bundled ({group.summary}); see docs/fitting.md\n")
+                continue
+        try:
+            result = group.fit(data, params=base, names=names, start=start or None, max_nfev=args.max_evaluations)
+        except FitNotConverged as err:
+            print(f"powerstroke: error: {err}", file=sys.stderr)
+            status = 1
+            continue
+        results.append((group, result))
+        print(format_result(result, group))
+        print()
+    if args.out is not None and results:
+        args.out.mkdir(parents=True, exist_ok=True)
+        for group, result in results:
+            for path in write_result(result, args.out):
+                print(f"wrote {path}")
+    return status
+
+
+def _base_parameters(args) -> ParameterSet:
+    p = THESIS
+    if getattr(args, "params", None) is not None:
+        p = load_parameter_file(args.params, p)
+    if getattr(args, "set", None):
+        p = parse_assignments(args.set, p)
+    return p
+
+
+def _starts(items: list[str], base: ParameterSet) -> dict[str, float]:
+    """``["A21=3", "A02_short=2e9 cm^-2"]`` -> internal values (units and bounds checked)."""
+    quantities = {}
+    for item in items:
+        name, sep, value = item.partition("=")
+        if not sep or not name.strip() or not value.strip():
+            raise InputError(f"--start {item!r}: expected NAME=VALUE with a unit, e.g. --start \"A03=0.5 um\"")
+        text = value.strip()
+        try:
+            quantities[name.strip()] = float(text)
+        except ValueError:
+            quantities[name.strip()] = text
+    if not quantities:
+        return {}
+    variant = base.with_quantities(quantities, origin="--start")
+    return {name: getattr(variant, name) for name in quantities}
+
+
+# --------------------------------------------------------------------------------------------
+# the table
+# --------------------------------------------------------------------------------------------
+
+def format_result(r: FitResult, group: Group | None = None) -> str:
+    """The terminal table: estimate, SE, printed thesis value, deviation, flag (internal units)."""
+    title = f"{r.group}" + (f": {group.summary}" if group is not None and group.summary else "")
+    state = "converged" if r.converged else "NOT converged"
+    lines = [
+        title,
+        f"data: {r.data}",
+        f"method {r.method}, {state} ({r.message.rstrip('.')}), {r.n_evaluations} model evaluations, "
+        f"cost {r.cost:.4g}, {r.dof} degree(s) of freedom",
+    ]
+    header = f"{'parameter':<10} {'unit':<9} {'estimate':>12} {'SE':>10} {'printed':>12} {'deviation':>10}  flag"
+    lines.append(header)
+    for i, name in enumerate(r.names):
+        dev = r.deviation[i]
+        dev_text = "" if not np.isfinite(dev) else f"{100 * dev:+.1f} %"
+        flag = "not identifiable" if r.not_identifiable[i] else ""
+        lines.append(
+            f"{name:<10} {r.units[i]:<9} {r.estimates[i]:>12.5g} {_num(r.standard_errors[i]):>10} "
+            f"{r.printed[i]:>12.5g} {dev_text:>10}  {flag}"
+        )
+    for i, name in enumerate(r.names):
+        if r.identifiability[i]:
+            lines.append(f"  {name}: {r.identifiability[i]}")
+    for name, reason in r.held.items():
+        unit = r.params.specs[name].unit
+        lines.append(f"held: {name} = {getattr(r.params, name):g}{' ' + unit if unit else ''} ({reason})")
+    for note in r.notes:
+        lines.append(f"note: {note}")
+    return "\n".join(lines)
+
+
+def _num(value: float) -> str:
+    if math.isnan(value):
+        return "n/a"
+    if math.isinf(value):
+        return "inf"
+    return f"{value:.3g}"
+
+
+# --------------------------------------------------------------------------------------------
+# files
+# --------------------------------------------------------------------------------------------
+
+def write_result(r: FitResult, folder: Path) -> list[Path]:
+    """Write the four files of one fit into ``folder``; returns their paths."""
+    folder = Path(folder)
+    stem = r.group or "fit"
+    paths = [folder / f"fit_{stem}.json", folder / f"residuals_{stem}.csv",
+             folder / f"residuals_{stem}.png", folder / f"parameters_{stem}.toml"]
+    paths[0].write_text(json.dumps(r.as_dict(), indent=2) + "\n")
+    write_residuals_csv(r, paths[1])
+    plot_residuals(r, paths[2])
+    paths[3].write_text(parameter_file_text(r))
+    return paths
+
+
+def write_residuals_csv(r: FitResult, path: Path) -> None:
+    with open(path, "w", newline="") as handle:
+        writer = csv.writer(handle)
+        writer.writerow(["series", r.x_label, f"observed {r.y_label}", f"predicted {r.y_label}", "residual"])
+        for label, x, o, p, res in zip(r.labels, r.x, r.observed, r.predicted, r.residuals):
+            writer.writerow([label, f"{x:.10g}", f"{o:.10g}", f"{p:.10g}", f"{res:.6g}"])
+
+
+def parameter_file_text(r: FitResult) -> str:
+    """A ``--params`` file: ``[parameters]`` with ``NAME = "VALUE UNIT"`` in internal units.
+
+    Every estimate is written (the fitted set is one solution; dropping a correlated member
+    would break it); a parameter flagged not identifiable gets a comment saying so.
+    """
+    lines = [
+        f"# powerstroke fit {r.group}: estimates from {r.data}",
+        f"# method {r.method}, {'converged' if r.converged else 'NOT converged'}; "
+        f"SEs and correlations in fit_{r.group}.json",
+        "[parameters]",
+    ]
+    for name, unit, value, flagged, why in zip(r.names, r.units, r.estimates, r.not_identifiable, r.identifiability):
+        if flagged:
+            lines.append(f"# {name} is not identifiable from these data: {why}")
+        lines.append(f"{name} = {_toml_value(float(value), unit)}")
+    return "\n".join(lines) + "\n"
+
+
+def _toml_value(value: float, unit: str) -> str:
+    if unit in ("", "1"):
+        return repr(value)
+    return json.dumps(f"{value!r} {unit}")  # a TOML basic string; repr keeps every digit
+
+
+def plot_residuals(r: FitResult, path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, (ax_fit, ax_res) = plt.subplots(2, 1, figsize=(6.5, 6.5), sharex=True)
+    series = list(dict.fromkeys(r.labels))
+    for k, label in enumerate(series):
+        mask = np.array([lab == label for lab in r.labels])
+        order = np.argsort(r.x[mask])
+        color = f"C{k % 10}"
+        ax_fit.plot(r.x[mask][order], r.observed[mask][order], "o", ms=4, color=color, label=f"{label}: data")
+        ax_fit.plot(r.x[mask][order], r.predicted[mask][order], "x", ms=6, color=color, label=f"{label}: fit")
+        ax_res.plot(r.x[mask][order], r.residuals[mask][order], "o-", ms=3, lw=0.8, color=color, label=label)
+    positive = np.all(r.observed > 0) and np.all(r.predicted > 0)
+    if positive and r.observed.max() / r.observed.min() > 100:
+        ax_fit.set_yscale("log")
+    ax_fit.set_ylabel(r.y_label)
+    ax_fit.legend(frameon=False, fontsize=7)
+    ax_res.axhline(0, color="0.7", lw=0.5)
+    ax_res.set_ylabel("residual (weighted)")
+    ax_res.set_xlabel(r.x_label)
+    ax_fit.set_title(f"fit {r.group}: {', '.join(r.names)}", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)

@@ -1,0 +1,278 @@
+"""A user's measurements for a fit: a CSV whose header names each column and its unit.
+
+    # Julian & Moss 1980, Fig. 3, digitised by ...      <- '#' lines: provenance, kept
+    pCa, tension [relative]
+    5.5, 0.98
+    6.0, 0.81
+    ...
+
+Kinds, told apart by their columns (the first is the abscissa):
+
+=================  =======================================  =========================================
+kind               columns                                  fitted by group
+=================  =======================================  =========================================
+force-length       sarcomere_length [length], tension [.]   force-length
+force-pca          pCa (or pCa []), tension [.]             force-pca
+force-atp          atp [concentration], tension [.]         force-atp
+force-velocity     velocity [velocity], tension [.]         lengthening
+energy-velocity    velocity [velocity], energy_rate [.]     energy
+=================  =======================================  =========================================
+
+Tension is ``[relative]`` (or ``[%]``; relative to the maximum of the curve, see the groups),
+``[T0]`` (the parameter T0, 449.7 pN per thick filament) or absolute in a force unit per thick
+filament (``[pN]``). The energy rate is ``[E0]`` (the isometric rate) or a power per half thick
+filament (``[pN*nm/ms]``, ``[W]``). ``velocity`` is per half-sarcomere, **positive for stretch**
+(the package's convention); a column ``shortening_velocity`` is accepted instead, positive for
+shortening, and its sign is flipped on reading. Optional text columns ``provenance`` or ``note``
+are ignored. Units are converted once, here, to the internal nm, ms, pN, mM.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import math
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pint
+
+from ..errors import InputError
+from ..units import registry
+
+MIN_POINTS = 3  #: fewest data rows a file may hold (a curve needs at least three points)
+
+#: abscissa columns: name -> (internal unit, pint dimensionality, example unit, sign)
+_X_COLUMNS = {
+    "sarcomere_length": ("nm", "[length]", "um", 1.0),
+    "pca": ("", "", "", 1.0),
+    "atp": ("mM", "[substance] / [length] ** 3", "mM", 1.0),
+    "velocity": ("nm/ms", "[length] / [time]", "um/s", 1.0),
+    "shortening_velocity": ("nm/ms", "[length] / [time]", "um/s", -1.0),
+}
+_Y_COLUMNS = {
+    "tension": ("pN", "[mass] * [length] / [time] ** 2", ("relative", "%", "T0"), "pN"),
+    "energy_rate": ("pN*nm/ms", "[mass] * [length] ** 2 / [time] ** 3", ("E0",), "pN*nm/ms"),
+}
+_TEXT_COLUMNS = ("provenance", "note")
+_KINDS = {
+    ("sarcomere_length", "tension"): "force-length",
+    ("pca", "tension"): "force-pca",
+    ("atp", "tension"): "force-atp",
+    ("velocity", "tension"): "force-velocity",
+    ("velocity", "energy_rate"): "energy-velocity",
+}
+KINDS = tuple(_KINDS.values())
+_HEADER = re.compile(r"^\s*([A-Za-z_][A-Za-z0-9_]*)\s*(?:\[([^\]]*)\])?\s*$")
+
+
+@dataclass(frozen=True, eq=False)
+class UserData:
+    """Measurements in internal units: abscissa ``x`` and values ``y``.
+
+    ``y_mode`` says how ``y`` is expressed: "relative" (fraction of the curve's maximum),
+    "T0" (fraction of the parameter T0), "E0" (fraction of the isometric energy rate) or
+    "absolute" (pN for tension, pN nm/ms for the energy rate).
+    """
+
+    kind: str
+    x: np.ndarray
+    y: np.ndarray
+    x_name: str
+    x_unit: str
+    y_name: str
+    y_mode: str
+    source: str  #: the file, or a description of where the numbers came from
+    comments: tuple[str, ...] = ()
+    lines: tuple[int, ...] = ()  #: line of each row in the file (empty for in-memory data)
+
+    @property
+    def x_label(self) -> str:
+        return f"{self.x_name} [{self.x_unit}]" if self.x_unit else self.x_name
+
+    @property
+    def y_label(self) -> str:
+        unit = _Y_COLUMNS[self.y_name][0] if self.y_mode == "absolute" else self.y_mode
+        return f"{self.y_name} [{unit}]"
+
+    def point(self, i: int) -> str:
+        """Where row ``i`` came from, for messages."""
+        return f"{self.source}, line {self.lines[i]}" if self.lines else f"{self.source}, point {i + 1}"
+
+
+def from_arrays(kind: str, x, y, y_mode: str, source: str = "in-memory data", comments=()) -> UserData:
+    """Data given directly in internal units (x in nm, mM, nm/ms or pCa; y as ``y_mode``)."""
+    if kind not in KINDS:
+        raise InputError(f"{source}: unknown kind {kind!r}; allowed: {', '.join(KINDS)}")
+    x_key, y_key = next(k for k, v in _KINDS.items() if v == kind)
+    allowed_modes = ("relative", "T0", "absolute") if y_key == "tension" else ("E0", "absolute")
+    if y_mode not in allowed_modes:
+        raise InputError(f"{source}: {y_key} mode {y_mode!r} is not one of {', '.join(allowed_modes)}")
+    x = np.asarray(x, dtype=float)
+    y = np.asarray(y, dtype=float)
+    if x.shape != y.shape or x.ndim != 1:
+        raise InputError(f"{source}: x and y must be one-dimensional and of equal length")
+    if x.size < MIN_POINTS:
+        raise InputError(f"{source}: {x.size} point(s); at least {MIN_POINTS} are needed")
+    if not (np.all(np.isfinite(x)) and np.all(np.isfinite(y))):
+        raise InputError(f"{source}: every value must be finite")
+    name = "pCa" if x_key == "pca" else x_key
+    return UserData(kind, x, y, name, _X_COLUMNS[x_key][0], y_key, y_mode, source, tuple(comments))
+
+
+def read_user_csv(path: str | Path, kind: str | None = None) -> UserData:
+    """Read a measurement file (see the module docstring). ``kind``, if given, must match.
+
+    Every problem is one InputError line naming the file, the line or column and what is allowed.
+    """
+    path = Path(path)
+    where = str(path)
+    if kind is not None and kind not in KINDS:
+        raise InputError(f"{where}: unknown kind {kind!r}; allowed: {', '.join(KINDS)}")
+    try:
+        text = path.read_text()
+    except FileNotFoundError:
+        raise InputError(f"{where}: no such data file") from None
+    except IsADirectoryError:
+        raise InputError(f"{where}: is a directory, not a data file") from None
+    except UnicodeDecodeError:
+        raise InputError(f"{where}: not a text (UTF-8) CSV file") from None
+
+    comments, rows = [], []
+    for number, line in enumerate(text.splitlines(), start=1):
+        stripped = line.strip()
+        if not stripped:
+            continue
+        if stripped.startswith("#"):
+            comments.append(stripped.lstrip("#").strip())
+            continue
+        try:
+            fields = next(csv.reader(io.StringIO(line), skipinitialspace=True))
+        except csv.Error as err:
+            raise InputError(f"{where}, line {number}: not valid CSV ({err})") from None
+        rows.append((number, [f.strip() for f in fields]))
+    if not rows:
+        raise InputError(f"{where}: no header row; expected e.g. 'sarcomere_length [um], tension [T0]'")
+
+    header_line, header = rows[0]
+    columns = [_parse_header(where, header_line, i, text) for i, text in enumerate(header)]
+    keys = [c[0] for c in columns]
+    for key in set(keys):
+        if keys.count(key) > 1:
+            raise InputError(f"{where}, line {header_line}: column {key!r} appears twice")
+    numeric = [i for i, k in enumerate(keys) if k not in _TEXT_COLUMNS]
+    x_cols = [i for i in numeric if keys[i] in _X_COLUMNS]
+    y_cols = [i for i in numeric if keys[i] in _Y_COLUMNS]
+    if len(x_cols) != 1 or len(y_cols) != 1:
+        raise InputError(
+            f"{where}, line {header_line}: need one abscissa column ({', '.join(_display(k) for k in _X_COLUMNS)}) "
+            f"and one value column ({', '.join(_Y_COLUMNS)}); found {', '.join(header)}"
+        )
+    xi, yi = x_cols[0], y_cols[0]
+    x_key = "velocity" if keys[xi] == "shortening_velocity" else keys[xi]
+    found = _KINDS.get((x_key, keys[yi]))
+    if found is None:
+        allowed = "; ".join(f"{k}: {_display(a)}, {b}" for (a, b), k in _KINDS.items())
+        raise InputError(
+            f"{where}, line {header_line}: columns {header[xi]!r} and {header[yi]!r} make no known kind ({allowed})"
+        )
+    if kind is not None and found != kind:
+        raise InputError(f"{where}: the columns make {found!r} data, but {kind!r} data is needed here")
+
+    x_factor, x_unit = _x_conversion(where, header_line, keys[xi], columns[xi][1])
+    y_factor, y_mode = _y_conversion(where, header_line, keys[yi], columns[yi][1])
+
+    xs, ys, lines = [], [], []
+    for number, fields in rows[1:]:
+        if len(fields) != len(header):
+            raise InputError(f"{where}, line {number}: {len(fields)} fields, the header has {len(header)}")
+        xs.append(_number(where, number, header[xi], fields[xi]))
+        ys.append(_number(where, number, header[yi], fields[yi]))
+        lines.append(number)
+    if len(xs) < MIN_POINTS:
+        raise InputError(f"{where}: {len(xs)} data row(s); at least {MIN_POINTS} are needed for a fit")
+    name = "pCa" if x_key == "pca" else x_key
+    return UserData(
+        kind=found, x=np.array(xs) * x_factor, y=np.array(ys) * y_factor, x_name=name, x_unit=x_unit,
+        y_name=keys[yi], y_mode=y_mode, source=where, comments=tuple(comments), lines=tuple(lines),
+    )
+
+
+def _display(key: str) -> str:
+    return "pCa" if key == "pca" else key
+
+
+def _parse_header(where, line, index, text):
+    match = _HEADER.match(text)
+    allowed = ", ".join(_display(k) for k in (*_X_COLUMNS, *_Y_COLUMNS, *_TEXT_COLUMNS))
+    if not match:
+        raise InputError(
+            f"{where}, line {line}, column {index + 1}: cannot read header {text!r}; "
+            f"write 'name [unit]' with name one of {allowed}"
+        )
+    name, unit = match.group(1).lower(), match.group(2)
+    if name not in _X_COLUMNS and name not in _Y_COLUMNS and name not in _TEXT_COLUMNS:
+        raise InputError(f"{where}, line {line}: unknown column {match.group(1)!r}; allowed: {allowed}")
+    return name, (unit.strip() if unit is not None else None)
+
+
+def _x_conversion(where, line, key, unit):
+    internal, dimension, example, sign = _X_COLUMNS[key]
+    if key == "pca":
+        if unit not in (None, "", "1", "-"):
+            raise InputError(f"{where}, line {line}: pCa is dimensionless; write 'pCa' or 'pCa []', not [{unit}]")
+        return 1.0, ""
+    if not unit:
+        raise InputError(f"{where}, line {line}: column {key!r} needs a unit in brackets, e.g. '{key} [{example}]'")
+    factor = _factor(where, line, key, unit, internal, dimension, example)
+    return sign * factor, internal
+
+
+def _y_conversion(where, line, key, unit):
+    internal, dimension, special, example = _Y_COLUMNS[key]
+    allowed = ", ".join((*special, f"a unit such as {example}"))
+    if not unit:
+        raise InputError(
+            f"{where}, line {line}: column {key!r} needs a unit in brackets ({allowed}), e.g. '{key} [{special[0]}]'"
+        )
+    if unit in ("relative", "T0", "E0") and unit in special:
+        return 1.0, unit
+    if unit == "%" and "%" in special:
+        return 0.01, "relative"
+    return _factor(where, line, key, unit, internal, dimension, example, allowed), "absolute"
+
+
+def _factor(where, line, key, unit, internal, dimension, example, allowed=None):
+    ureg = registry()
+    allowed = allowed or f"a unit such as {example}"
+    try:
+        quantity = ureg.Quantity(1.0, unit)
+    except Exception:
+        raise InputError(f"{where}, line {line}: column {key!r}: unknown unit [{unit}]; allowed: {allowed}") from None
+    if str(quantity.dimensionality) != dimension:
+        raise InputError(
+            f"{where}, line {line}: column {key!r}: [{unit}] is not a {_dimension_name(dimension)}; allowed: {allowed}"
+        )
+    try:
+        return float(quantity.to(internal).magnitude)
+    except pint.DimensionalityError:  # pragma: no cover - guarded by the dimension test above
+        raise InputError(f"{where}, line {line}: column {key!r}: cannot convert [{unit}] to {internal}") from None
+
+
+def _dimension_name(dimension: str) -> str:
+    return {
+        "[length]": "length", "[substance] / [length] ** 3": "concentration", "[length] / [time]": "velocity",
+        "[mass] * [length] / [time] ** 2": "force", "[mass] * [length] ** 2 / [time] ** 3": "power",
+    }.get(dimension, dimension)
+
+
+def _number(where, line, column, text):
+    try:
+        value = float(text)
+    except ValueError:
+        raise InputError(f"{where}, line {line}, column {column!r}: {text!r} is not a number") from None
+    if not math.isfinite(value):
+        raise InputError(f"{where}, line {line}, column {column!r}: {text!r} is not a finite number")
+    return value

@@ -1,0 +1,42 @@
+"""The re-identification of phi's lengthening constants (Eq. 5.10) against the length-step
+features (docs/thesis-decoding.md section 11)."""
+
+import numpy as np
+import pytest
+
+from powerstroke import InputError
+from powerstroke.fitting.dynamic import LENGTHENING, _features, fit_length_steps, fit_phi
+from powerstroke.parameters import THESIS, THESIS_PRINTED
+
+
+def cost(p):
+    r = np.array([(value() - fact) / scale for _, value, fact, scale in _features(p)])
+    return 0.5 * float(r @ r)
+
+
+@pytest.fixture(scope="module")
+def refit():
+    return fit_phi(THESIS, method="trf")
+
+
+def test_refit_from_the_printed_reading_fixes_the_stretch_recovery(refit):
+    """From the printed A92, A94, A95_low (cost 7.07, phase 2 after +2 nm = 7.2 ms) the fit
+    halves the cost and brings phase 2 after a 2 nm stretch into FHS's 2-5 ms."""
+    assert cost(THESIS_PRINTED) > 6.5
+    assert refit.cost < 0.6 * cost(THESIS_PRINTED)
+    stretch = dict(zip(refit.labels, refit.predicted))["phase 2 after a +2 nm step [ms]"]
+    assert 2.0 <= stretch <= 5.0
+    fitted = THESIS.replace(**{n: refit.estimate(n) for n in LENGTHENING})
+    assert cost(fitted) == pytest.approx(refit.cost, rel=1e-9)  # the result is the set it reports
+
+
+def test_adopted_constants_are_no_worse_than_the_refit(refit):
+    """The default set carries the lowest-cost minimum found (several exist, costs 3.76-3.85);
+    a refit from the printed start must not find a clearly better one (margin 0.01 of cost 3.8,
+    the spread of the solver's features)."""
+    assert cost(THESIS) <= refit.cost + 0.01
+
+
+def test_length_steps_group_refuses_user_data():
+    with pytest.raises(InputError, match="length-steps"):
+        fit_length_steps(data=object())
