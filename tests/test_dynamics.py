@@ -66,8 +66,9 @@ def test_length_trace_is_followed_exactly():
     [{"kind": "ramp", "velocity": "-1 um/s", "duration": "50 ms"}],
 ], ids=["tetanus", "release to the floor", "stretch", "ramp"])
 def test_compiled_integrator_agrees_with_lsoda(steps):
-    """The numba Dormand-Prince engine and scipy's LSODA integrate the same system: tension agrees
-    within 1e-3 T0 at every sample (measured < 1e-4), slack events included."""
+    """The compiled engine (Dormand-Prince, Rodas5P where stiff) and scipy's LSODA integrate the same
+    system: tension agrees within 1e-3 T0 at every sample (measured <= 2e-4), slack events included.
+    Load clamps: tests/test_compiled_engine.py."""
     protocol = protocol_from_dict({"step": steps})
     fast, slow = simulate(protocol), simulate(protocol, engine="lsoda")
     assert np.max(np.abs(fast.tension - np.interp(fast.t, slow.t, slow.tension))) / THESIS.T0 < 1e-3

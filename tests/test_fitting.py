@@ -425,7 +425,7 @@ def test_cli_input_errors_raise_one_line(argv, fragment):
 
 
 def test_every_group_is_offered_and_names_its_printed_values():
-    assert set(GROUPS) == {"force-length", "force-pca", "force-atp", "energy", "lengthening", "rates"}
+    assert set(GROUPS) == {"force-length", "force-pca", "force-atp", "energy", "lengthening", "rates", "length-steps"}
     result = fit_force_length()
     # printed values are the THESIS set's, in internal units, beside the estimates
     assert result.printed == pytest.approx([THESIS.A02_short, THESIS.A02_long, THESIS.A03], rel=0)

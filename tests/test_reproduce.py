@@ -68,7 +68,7 @@ def test_report_tabulates_the_re_identification(full_run):
 def test_a_figure_subset_and_bad_input(tmp_path, capsys):
     assert main(["reproduce", "--out", str(tmp_path / "a"), "--figure", "4.3"]) == 0
     assert sorted(p.name for p in (tmp_path / "a").iterdir()) == [
-        "fig_4_3.csv", "fig_4_3.png", "fig_4_3.svg", "report.html", "thesis-decoding.md"]
+        "fig_4_3.csv", "fig_4_3.png", "fig_4_3.svg", "fitting.md", "report.html", "thesis-decoding.md"]
     assert main(["reproduce", "--out", str(tmp_path / "b"), "--figure", "4.1"]) == 2
     err = capsys.readouterr().err.strip()
     assert err.count("\n") == 0 and "4.1" in err and "5.12" in err

@@ -38,11 +38,27 @@ except ImportError:  # pragma: no cover - numba is a dependency; this keeps the 
     _numba_njit = None
 
 
+#: Division by zero gives inf/nan instead of raising ZeroDivisionError from inside compiled code:
+#: the integrators reject a step whose error estimate is not finite (a trial stage of an implicit
+#: step can probe states where the model divides by zero), and the runner raises NumericalError
+#: for a run that cannot avoid them.
+_OPTIONS = {"error_model": "numpy"}
+
+
 def njit(fn):
     """Compile ``fn`` in nopython mode (inlinable, not cached), or return it unchanged without numba."""
-    return fn if _numba_njit is None else _numba_njit(fn)
+    return fn if _numba_njit is None else _numba_njit(**_OPTIONS)(fn)
+
+
+def python_function(fn):
+    """The plain-Python body of a function compiled with ``njit`` (``fn`` itself without numba).
+
+    For one-off calls from Python of a function with no compiled callees: calling the
+    dispatcher would compile it (about a second in every new process, since ``njit`` is not
+    disk-cached)."""
+    return getattr(fn, "py_func", fn)
 
 
 def njit_cached(fn):
     """Compile an entry point in nopython mode and cache it on disk (see the module docstring)."""
-    return fn if _numba_njit is None else _numba_njit(cache=True)(fn)
+    return fn if _numba_njit is None else _numba_njit(cache=True, **_OPTIONS)(fn)

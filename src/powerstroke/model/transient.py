@@ -308,15 +308,24 @@ def build_constants(p: ParameterSet, pca=4.5, atp_mM=5.0, sarcomere_length_um=2.
         if name not in base:
             base[name] = getattr(p, name)
     c = Constants(**base)
-    x_0, x_a66 = x_ss(0.0, c), x_ss(c.A66, c)
-    v_peak = _peak_stretch_rate(c)
-    c = c._replace(x_0=x_0, x_a66=x_a66, v_peak=v_peak, x_peak=x_ss(v_peak, c))
-    if n_scale * max(_max_reference_fraction(c), 0.0) >= 1.0:
+    x_0, x_a66, v_peak, x_peak, max_fraction = _steady_landmarks(c)
+    c = c._replace(x_0=x_0, x_a66=x_a66, v_peak=v_peak, x_peak=x_peak)
+    if n_scale * max(max_fraction, 0.0) >= 1.0:
         raise InputError("these conditions ask for more strongly bound bridges than the overlap holds")
     return c
 
 
 @njit_cached
+def _steady_landmarks(c: Constants):
+    """x_bar_0, the x_bar of A66, the peak stretch rate, the highest x_bar, and the largest
+    F / (F + G) of the reference model. The one compiled function build_constants calls: every
+    function called from Python is a disk-cached entry point, so that a new process only loads
+    machine code (an inner ``njit`` function called from Python is compiled in every process)."""
+    v_peak = _peak_stretch_rate(c)
+    return x_ss(0.0, c), x_ss(c.A66, c), v_peak, x_ss(v_peak, c), _max_reference_fraction(c, v_peak)
+
+
+@njit
 def _peak_stretch_rate(c: Constants) -> float:
     """The stretch rate beyond which the steady x_bar falls again (no steady state above it)."""
     lo, hi = c.A66 * 1.0001, 100.0
@@ -331,11 +340,11 @@ def _peak_stretch_rate(c: Constants) -> float:
     return lo
 
 
-@njit_cached
-def _max_reference_fraction(c: Constants) -> float:
+@njit
+def _max_reference_fraction(c: Constants, v_peak: float) -> float:
     best = 0.0
     v = c.v_low
-    while v < c.v_peak:
+    while v < v_peak:
         F, G = reference_F_G(v, c)
         if F + G > 0:
             best = max(best, F / (F + G))

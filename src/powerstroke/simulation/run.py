@@ -6,17 +6,25 @@ import time
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
+from .._jit import python_function
 from ..errors import NumericalError
 from ..model.transient import Constants, build_constants, derivatives, reference_F_G, tension
 from ..parameters import THESIS, ParameterSet
 from ..protocols.schema import Protocol
+from . import compiled as cc
 from .segments import Segment, build_segments
-from .system import LENGTH, MASSLESS, N_S, SLACK, V_A, X_BAR, Mode, rhs, sliding_velocity
+from .system import MASSLESS, N_S, SLACK, V_A, X_BAR, Mode, rhs, sliding_velocity
 
 RTOL, ATOL = 1e-8, 1e-10
 RUNAWAY_SPEED = 50.0  #: [nm/ms] stretch faster than this in a load clamp: the fibre is lost (no passive element)
+MAX_STEPS = 2_000_000  #: per segment in the compiled engine; a segment that needs more is stuck, not slow
+_COMPILED_METHOD = cc.AUTO  #: tests set compiled.DP or compiled.ROSENBROCK to check each method alone
+_COMPILED_STATS = (("steps", cc.I_STEPS), ("rejected", cc.I_REJECTED), ("stiff_steps", cc.I_STIFF_STEPS),
+                   ("method_switches", cc.I_SWITCHES))
+_COLUMNS = (("t", cc.ROW_T), ("N_s", cc.ROW_N_S), ("x_bar", cc.ROW_X_BAR), ("length", cc.ROW_LENGTH),
+            ("velocity", cc.ROW_VELOCITY), ("tension", cc.ROW_TENSION), ("theta_dot", cc.ROW_THETA_DOT),
+            ("F", cc.ROW_F), ("G", cc.ROW_G))
 
 
 @dataclass(frozen=True)
@@ -51,7 +59,7 @@ class SimulationResult:
 
 def initial_state(c: Constants) -> np.ndarray:
     """Isometric steady state at these conditions."""
-    F, G = reference_F_G(0.0, c)
+    F, G = python_function(reference_F_G)(0.0, c)  # plain Python: nothing to compile for one call
     y = np.zeros(5)
     y[N_S] = c.Z * F / (F + G) * c.n_scale
     y[X_BAR] = c.x_0 * c.x_scale
@@ -62,8 +70,9 @@ def simulate(protocol: Protocol, params: ParameterSet = THESIS, rtol: float = RT
              progress=None, engine: str = "compiled") -> SimulationResult:
     """Integrate ``protocol`` step by step; returns states, outputs and solver statistics.
 
-    ``engine``: "compiled" integrates length-controlled segments with the numba Dormand-Prince
-    integrator (load clamps always use LSODA); "lsoda" uses scipy's LSODA throughout.
+    ``engine``: "compiled" integrates every segment with the numba engine (simulation/compiled.py:
+    Dormand-Prince, switching to Rodas5P where the segment is stiff); "lsoda" uses scipy's LSODA
+    throughout, driven from Python (the reference the compiled engine is tested against).
     ``progress(done_ms, total_ms)``, if given, is called after every segment.
     """
     if engine not in ("compiled", "lsoda"):
@@ -80,10 +89,11 @@ def simulate(protocol: Protocol, params: ParameterSet = THESIS, rtol: float = RT
             y = np.zeros(5)
         if seg.load_controlled:
             # The load starts from the tension the fibre holds when the clamp begins.
-            seg = segments[k] = _with_start_load(seg, float(tension(y[X_BAR], y[N_S], y[V_A], c) / c.T0))
+            start = (c.k * y[N_S] * y[X_BAR] + c.A46 * y[V_A]) / c.T0  # tension(), in plain Python
+            seg = segments[k] = _with_start_load(seg, float(start))
             if seg.mass <= MASSLESS:
                 y[V_A] = sliding_velocity(seg.t0, y, Mode(seg, False, floor), c)
-        if engine == "compiled" and not seg.load_controlled:
+        if engine == "compiled":
             y = _integrate_compiled(seg, y, c, floor, (rtol, atol), counter, stats, chunks)
         else:
             y = _integrate_segment(seg, y, c, floor, (rtol, atol), counter, stats, chunks, protocol)
@@ -91,47 +101,70 @@ def simulate(protocol: Protocol, params: ParameterSet = THESIS, rtol: float = RT
             progress(seg.t1, segments[-1].t1)
     stats["D_clipped"] = counter[0]
     stats["wall_time_s"] = time.perf_counter() - started
-    columns = {key: np.concatenate([ch[key] for ch in chunks]) for key in chunks[0]}
+    data = np.concatenate(chunks, axis=1) if len(chunks) > 1 else chunks[0]
     # Segments and events restart the solver at the point where the last piece ended: keep one sample per time.
-    t_all = columns["t"]
-    keep = np.concatenate([[True], t_all[1:] > np.maximum.accumulate(t_all)[:-1]])
-    columns = {key: values[keep] for key, values in columns.items()}
-    for key in ("tension", "N_s", "x_bar"):
-        if not np.all(np.isfinite(columns[key])):
+    t_all = data[cc.ROW_T]
+    keep = np.empty(t_all.size, dtype=bool)
+    keep[0] = True
+    keep[1:] = t_all[1:] > np.maximum.accumulate(t_all)[:-1]
+    if not keep.all():
+        data = data[:, keep]
+    for key, row in (("tension", cc.ROW_TENSION), ("N_s", cc.ROW_N_S), ("x_bar", cc.ROW_X_BAR)):
+        if not np.isfinite(data[row]).all():
             raise NumericalError(f"the run produced a non-finite {key}; please report the protocol")
-    return SimulationResult(**columns, segments=tuple(segments), constants=c, params=params,
-                            protocol=protocol, stats=stats)
+    columns = {key: data[row] for key, row in _COLUMNS}  # rows of one C-ordered array: contiguous
+    return SimulationResult(**columns, slack=data[cc.ROW_SLACK] > 0.5, segment=data[cc.ROW_SEGMENT].astype(np.int64),
+                            segments=tuple(segments), constants=c, params=params, protocol=protocol, stats=stats)
+
+
+def _spec(seg: Segment, floor: float) -> np.ndarray:
+    """The segment as the compiled engine's float array (simulation/compiled.py)."""
+    spec = np.zeros(cc.SPEC_SIZE)
+    spec[cc.T_START], spec[cc.T_END] = seg.t0, seg.t1
+    spec[cc.FLOOR], spec[cc.RUNAWAY], spec[cc.STEP_INDEX] = floor, RUNAWAY_SPEED, seg.step_index
+    if seg.load_controlled:
+        spec[cc.KIND] = cc.KIND_LOAD
+        spec[cc.LOAD_START], spec[cc.LOAD_END], spec[cc.LOAD_RAMP] = seg.load
+        spec[cc.MASS] = seg.mass if seg.mass > MASSLESS else 0.0  # 0: massless, v_a follows the load
+        spec[cc.VISCOSITY] = seg.viscosity
+    elif seg.quintic is not None:
+        spec[cc.KIND] = cc.KIND_QUINTIC
+        spec[cc.AMPLITUDE], spec[cc.DURATION] = seg.quintic
+    else:
+        spec[cc.KIND] = cc.KIND_VELOCITY
+        spec[cc.VELOCITY] = seg.velocity
+    return spec
 
 
 def _integrate_compiled(seg, y, c, floor, tolerances, counter, stats, chunks):
-    """One length-controlled segment with the compiled integrator (simulation/compiled.py)."""
-    from .compiled import integrate_length, outputs
-
-    kind, amplitude, duration = (1.0, *seg.quintic) if seg.quintic is not None else (0.0, 0.0, 1.0)
-    spec = np.array([seg.t0, seg.t1, kind, seg.velocity, amplitude, duration])
+    """One segment with the compiled engine (simulation/compiled.py). Returns the end state."""
     y = y.copy()
     y[SLACK] = 0.0
     pinned = bool(y[X_BAR] <= 0.0)  # released inside if x_bar is free to rise
-    try:
-        T, Y, S, steps, events, clipped, entries, _, _ = integrate_length(
-            spec, y, c, floor, c.A46, tolerances[0], tolerances[1], seg.max_step, False, pinned, 2_000_000)
-    except RuntimeError:
-        raise NumericalError(f"{seg.label}: the compiled integrator is not advancing; please report the protocol") from None
-    out = outputs(T, Y, S, spec, c, floor, c.A46)
-    stats["nfev"] += 7 * steps
-    stats["events"] += events
-    stats["slack_entries"] += entries
-    counter[0] += clipped
-    chunks.append({
-        "t": T, "N_s": Y[:, N_S].copy(), "x_bar": Y[:, X_BAR].copy(), "length": Y[:, LENGTH].copy(),
-        "velocity": out[:, 0], "tension": out[:, 1], "theta_dot": out[:, 2], "F": out[:, 3], "G": out[:, 4],
-        "slack": S.copy(), "segment": np.full(T.size, seg.step_index),
-    })
-    return Y[-1].copy()
+    block, y, info, t_info = cc.integrate(_spec(seg, floor), y, c, tolerances[0], tolerances[1], seg.max_step, False,
+                                          pinned, MAX_STEPS, _COMPILED_METHOD)
+    status = info[cc.I_STATUS]
+    if status != cc.OK:
+        if status == cc.RUNAWAY_STATUS:
+            raise _runaway(seg, t_info)
+        if status == cc.CHATTER:
+            raise NumericalError(f"{seg.label}: the fibre switches between slack and taut without end")
+        what = f"needs more than {MAX_STEPS} steps" if status == cc.TOO_MANY_STEPS else "is not advancing"
+        raise NumericalError(f"{seg.label}: the compiled integrator {what} near t = {t_info:.6g} ms; "
+                             f"please report the protocol")
+    stats["nfev"] += int(info[cc.I_NFEV])
+    stats["events"] += int(info[cc.I_EVENTS])
+    stats["slack_entries"] += int(info[cc.I_ENTRIES])
+    for key, index in _COMPILED_STATS:
+        stats[key] = stats.get(key, 0) + int(info[index])
+    counter[0] += int(info[cc.I_CLIPPED])
+    chunks.append(block)
+    return y
 
 
 def _integrate_segment(seg, y, c, floor, tolerances, counter, stats, chunks, protocol):
     """One segment, restarted at every event (slack entry/exit, x_bar pinned/freed). Returns the end state."""
+    from scipy.integrate import solve_ivp  # imported here: 0.3 s that the compiled engine does not need
     rtol, atol = tolerances
     y = y.copy()
     y[SLACK] = 0.0
@@ -228,16 +261,9 @@ def _slack_event(mode: Mode, c: Constants, floor: float):
     return reaches_floor
 
 
-def _outputs(t, Y, mode: Mode, c: Constants, protocol: Protocol) -> dict:
-    n = t.size
-    v = np.array([sliding_velocity(t[i], Y[:, i], mode, c) for i in range(n)])
-    rates = [derivatives(max(Y[X_BAR, i], 0.0), Y[N_S, i], v[i], c) for i in range(n)]
-    T = c.k * Y[N_S] * Y[X_BAR] + c.A46 * v
-    if mode.slack:
-        T = np.full(n, protocol.tension_floor * c.T0)
-    return {
-        "t": t, "N_s": Y[N_S].copy(), "x_bar": Y[X_BAR].copy(), "length": Y[LENGTH].copy(), "velocity": v,
-        "tension": T, "theta_dot": np.array([r.theta_dot for r in rates]),
-        "F": np.array([r.F for r in rates]), "G": np.array([r.G for r in rates]),
-        "slack": np.full(n, mode.slack), "segment": np.full(n, mode.segment.step_index),
-    }
+def _outputs(t, Y, mode: Mode, c: Constants, protocol: Protocol) -> np.ndarray:
+    """LSODA's samples in the compiled engine's layout (compiled.ROWS x n), the outputs computed in
+    one compiled loop rather than one Python call of ``derivatives`` per sample."""
+    spec = _spec(mode.segment, protocol.tension_floor * c.T0)
+    return cc.sample_block(np.ascontiguousarray(t, dtype=float), np.ascontiguousarray(Y, dtype=float), spec, c,
+                        bool(mode.slack), bool(mode.pinned))

@@ -1,0 +1,154 @@
+"""The compiled engine (simulation/compiled.py) against scipy's LSODA on the same system.
+
+LSODA (``engine="lsoda"``) is the reference: the same equations (system.py), segments and
+events, driven from Python. The compiled engine is Dormand-Prince, switching to Rodas5P where a
+segment is stiff; both run at rtol 1e-8, atol 1e-10. Length control is compared in
+tests/test_dynamics.py; here: load clamps, each method alone, the sampling contract, failures,
+and the start-up contract (a new process compiles nothing).
+"""
+
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from powerstroke import THESIS, NumericalError
+from powerstroke.protocols import protocol_from_dict
+from powerstroke.simulation import compiled, run, simulate
+
+
+def clamp(load, duration, muscle_mm, **extra):
+    return [{"kind": "hold", "duration": "1 ms"},
+            {"kind": "load_clamp", "load": load, "duration": f"{duration} ms", "muscle_length": f"{muscle_mm} mm",
+             **extra}]
+
+
+def tension_gap(steps, head=None):
+    """Largest |tension difference| / T0 between the engines at the compiled engine's samples, and the runs."""
+    protocol = protocol_from_dict({"protocol": head or {}, "step": steps})
+    fast, slow = simulate(protocol), simulate(protocol, engine="lsoda")
+    return np.max(np.abs(fast.tension - np.interp(fast.t, slow.t, slow.tension))) / THESIS.T0, fast, slow
+
+
+LOAD_CLAMPS = {
+    # Figs. 5.7, 5.8, 5.10: a load step, 50 mm muscle, mass proportional to the load
+    "step to 0.4 T0, 50 mm": clamp(0.4, 100.0, 50.0),
+    "step to 1.4 T0, 50 mm": clamp(1.4, 100.0, 50.0),
+    # Fig. 5.9: a 4.5 ms ramp with a 0.05 T0 mass on a 10 mm muscle (oscillates persistently at 0.2 T0)
+    "4.5 ms ramp to 0.2 T0, 10 mm": clamp(0.2, 60.0, 10.0, ramp="4.5 ms", mass=0.05),
+    # Fig. 5.7's dotted lines: 3 ms ramps, mass 0.01 T0, viscosity 0.016 T0/V_m
+    "3 ms ramp with viscosity": clamp(0.8, 60.0, 10.0, ramp="3 ms", mass=0.01, viscosity=0.016),
+    # no mass: v_a follows the load algebraically (stiff)
+    "massless step to 0.5 T0": clamp(0.5, 20.0, 10.0, mass=0.0),
+    # a light mass on a short fibre: v_a relaxes within 3e-4 ms (stiff: Rodas5P)
+    "light mass 1e-6 T0, 2 mm": clamp(0.5, 20.0, 2.0, mass=1e-6),
+    # a light load: x_bar reaches 0, is held there and released (two pin events)
+    "light load, x_bar pinned": clamp(0.05, 10.0, 5.0, mass=0.01),
+}
+
+
+@pytest.mark.parametrize("name", list(LOAD_CLAMPS))
+def test_load_clamps_agree_with_lsoda(name):
+    """Tension within 1e-3 T0 of LSODA at every sample; the same events. Measured: 2e-5 to 3e-4 T0,
+    up to 5e-4 T0 with the pin events, where x_bar sweeps through x_bar_0 at 200 nm/ms, so that
+    1e-4 ms of accumulated difference in timing is 5e-4 T0; the massless clamps agree to rounding
+    (tension = load). Final velocity and length within 1e-3 relative (measured <= 3e-4, the pin case)."""
+    gap, fast, slow = tension_gap(LOAD_CLAMPS[name])
+    assert gap < 1e-3
+    assert fast.stats["events"] == slow.stats["events"]
+    assert fast.velocity[-1] == pytest.approx(slow.velocity[-1], rel=1e-3, abs=1e-4)
+    assert fast.length[-1] == pytest.approx(slow.length[-1], rel=1e-3, abs=1e-3)
+    assert np.all(fast.x_bar >= -1e-6)
+
+
+def test_stiff_load_clamp_switches_to_rosenbrock():
+    """A light mass makes the clamp stiff: the engine switches to Rodas5P, and needs far fewer
+    steps than Dormand-Prince alone (measured: 1.9e3 against 5.6e4)."""
+    protocol = protocol_from_dict({"step": LOAD_CLAMPS["light mass 1e-6 T0, 2 mm"]})
+    auto = simulate(protocol)
+    assert auto.stats["stiff_steps"] > 0 and auto.stats["method_switches"] >= 1
+    assert auto.stats["steps"] < 10_000
+
+
+CASES = {
+    "release to the floor": [{"kind": "hold", "duration": "1 ms"},
+                             {"kind": "length_step", "amplitude": "-10 nm", "duration": "0.2 ms", "recovery": "20 ms"}],
+    "stretch": [{"kind": "hold", "duration": "1 ms"},
+                {"kind": "length_step", "amplitude": "3 nm", "duration": "1 ms", "recovery": "20 ms"}],
+    "tetanus": [{"kind": "activate", "duration": "100 ms"}],
+    "load step": clamp(0.4, 30.0, 50.0),
+    "massless clamp": clamp(0.5, 10.0, 10.0, mass=0.0),
+}
+
+
+@pytest.mark.parametrize("method", [compiled.DP, compiled.ROSENBROCK], ids=["Dormand-Prince", "Rodas5P"])
+@pytest.mark.parametrize("name", list(CASES))
+def test_each_method_alone_agrees_with_lsoda(name, method, monkeypatch):
+    """Either method throughout (no switching) integrates the same system: tension within 1e-3 T0 of
+    LSODA (measured < 3e-4), with the same slack and pin events."""
+    monkeypatch.setattr(run, "_COMPILED_METHOD", method)
+    gap, fast, slow = tension_gap(CASES[name])
+    assert gap < 1e-3
+    assert fast.stats["events"] == slow.stats["events"]
+    assert fast.stats["slack_entries"] == slow.stats["slack_entries"]
+    if method == compiled.ROSENBROCK:
+        assert fast.stats["stiff_steps"] > 0
+
+
+@pytest.mark.parametrize("steps", [CASES["tetanus"], CASES["release to the floor"],
+                                   LOAD_CLAMPS["step to 0.4 T0, 50 mm"]], ids=["tetanus", "release", "load step"])
+def test_samples_are_at_most_max_step_apart(steps):
+    """The engine steps as far as the tolerances allow, but samples its dense output at least every
+    segment max_step, so the time series is as dense as the LSODA engine's."""
+    r = simulate(protocol_from_dict({"step": steps}))
+    assert np.all(np.diff(r.t) > 0)
+    for seg in r.segments:
+        inside = r.t[(r.t >= seg.t0) & (r.t <= seg.t1)]
+        assert inside[0] == pytest.approx(seg.t0) and inside[-1] == pytest.approx(seg.t1)
+        assert np.max(np.diff(inside)) <= seg.max_step * (1 + 1e-9)
+
+
+@pytest.mark.parametrize("mass", [0.0, 0.05], ids=["massless", "mass 0.05 T0"])
+def test_overload_runaway_stops_both_engines_at_the_same_time(mass):
+    """At pCa 6.5 the fibre holds 0.13 T0; a 1.6 T0 load pulls it apart. Both engines stop with the
+    runaway NumericalError, within 0.02 ms of each other (measured 0.005 ms: a blow-up)."""
+    protocol = protocol_from_dict({"protocol": {"pca": 6.5}, "step": clamp(1.6, 20.0, 10.0, mass=mass)})
+    times = []
+    for engine in ("compiled", "lsoda"):
+        with pytest.raises(NumericalError, match="exceeds what it can hold") as err:
+            simulate(protocol, engine=engine)
+        times.append(float(str(err.value).split("at t = ")[1].split(" ms")[0]))
+    assert times[0] == pytest.approx(times[1], abs=0.02)
+
+
+def test_a_stuck_integration_raises(monkeypatch):
+    """Numerical trouble raises NumericalError, never returns a partial run."""
+    monkeypatch.setattr(run, "MAX_STEPS", 5)
+    with pytest.raises(NumericalError, match="compiled integrator"):
+        simulate(protocol_from_dict({"step": [{"kind": "activate", "duration": "100 ms"}]}))
+
+
+START_UP = """
+import powerstroke as ps
+from powerstroke.model import transient
+from powerstroke.simulation import compiled
+from powerstroke.protocols import protocol_from_dict
+ps.simulate(protocol_from_dict({"step": [{"kind": "activate", "duration": "20 ms"},
+    {"kind": "length_step", "amplitude": "-8 nm", "duration": "0.2 ms", "recovery": "5 ms"},
+    {"kind": "load_clamp", "load": 0.5, "duration": "5 ms", "muscle_length": "10 mm"}]}))
+inner = [transient.x_ss, transient.derivatives, transient.reference_F_G, transient.steady_velocity, compiled._rhs]
+print(sum(len(f.signatures) for f in inner))
+"""
+
+
+@pytest.mark.skipif(not hasattr(compiled._rhs, "signatures"), reason="needs numba")
+def test_a_new_process_only_loads_cached_machine_code():
+    """Every compiled function that Python calls on the compiled engine's path is a disk-cached
+    entry point: in a new process (after the cache is filled) no inner function gets compiled.
+    Before, build_constants and initial_state compiled x_ss and reference_F_G in every process (1 s)."""
+    env = dict(os.environ)
+    for _ in range(2):  # the first run fills the cache if it is empty
+        out = subprocess.run([sys.executable, "-c", START_UP], env=env, capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "0"
