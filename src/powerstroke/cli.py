@@ -10,8 +10,7 @@ import numpy as np
 
 from .errors import InputError, PowerstrokeError
 from .fitting.command import add_fit_parser, run_fit
-from .parameters import THESIS, ParameterSet, load_parameter_file
-from .parameters.overrides import parse_assignments
+from .parameters.overrides import add_parameter_options, parameters_from_args
 from .units import to_internal
 
 # In V_m: shortening to the zero-tension speed, then dense slow stretch around A66 (0.0157 V_m).
@@ -51,13 +50,13 @@ def build_parser() -> argparse.ArgumentParser:
     steady.add_argument("--csv", type=Path, metavar="FILE", help="write the table to FILE")
     steady.add_argument("--plot", type=Path, metavar="FILE.png", help="write the force-velocity figure")
     steady.add_argument("--out", type=Path, metavar="DIR", help="write steady_state.csv and force_velocity.png into DIR")
-    _add_parameter_options(steady)
+    add_parameter_options(steady)
 
     run = sub.add_parser("run", help="run a protocol file through the dynamic model of chapter 5")
     run.add_argument("protocol", type=Path, metavar="PROTOCOL.toml")
     run.add_argument("--out", type=Path, required=True, metavar="DIR",
                      help="folder for timeseries.csv/.parquet, summary.json and tension_length.png")
-    _add_parameter_options(run)
+    add_parameter_options(run)
 
     steps = sub.add_parser("steps", help="Ford-Huxley-Simmons ladder of length steps from an isometric tetanus")
     steps.add_argument("--amplitude", nargs="+", type=float, required=True, metavar="NM",
@@ -66,40 +65,25 @@ def build_parser() -> argparse.ArgumentParser:
     steps.add_argument("--recovery", type=float, default=40.0, metavar="MS", help="isometric hold after it (default 40 ms)")
     steps.add_argument("--temperature", type=float, default=None, metavar="C", help="temperature in degC (default 1)")
     steps.add_argument("--csv", type=Path, metavar="FILE", help="write the table to FILE")
-    _add_parameter_options(steps)
+    add_parameter_options(steps)
 
     rep = sub.add_parser("reproduce", help="every figure of thesis chapters 4-5 with its checks, and an HTML report")
     rep.add_argument("--out", type=Path, default=Path("results"), metavar="DIR",
                      help="folder for fig_*.png/.svg/.csv, report.html and the decoding record (default: results)")
     rep.add_argument("--figure", nargs="+", metavar="N", help="only these figures, e.g. 4.2 5.1 (default: all 19)")
-    _add_parameter_options(rep)
+    add_parameter_options(rep)
 
     params = sub.add_parser("params", help="list the parameter set with units, sources and bounds")
-    _add_parameter_options(params)
-    add_fit_parser(sub)  # it carries its own --params/--set
+    add_parameter_options(params)
+    add_fit_parser(sub)
     return parser
-
-
-def _add_parameter_options(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--params", type=Path, metavar="FILE.toml", help="TOML file of parameter overrides")
-    p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
-                   help='override one parameter, with its unit, e.g. --set "V_m=2.1 um/s"')
-
-
-def _parameters(args) -> ParameterSet:
-    p = THESIS
-    if args.params is not None:
-        p = load_parameter_file(args.params, p)
-    if args.set:
-        p = parse_assignments(args.set, p)
-    return p
 
 
 def _run_steady(args) -> int:
     from .analysis.table import format_table, steady_table, write_csv
     from .model.steady import steady_state
 
-    p = _parameters(args)
+    p = parameters_from_args(args)
     velocities = np.array(args.velocity) if args.velocity else DEFAULT_SWEEP * p.V_m
     atp = p.atp_ref if args.atp is None else args.atp
     for path in (args.csv, args.plot):
@@ -141,7 +125,7 @@ def _run_protocol(args) -> int:
     from .simulation import simulate
 
     protocol = load_protocol(args.protocol)  # validated before anything is written
-    p = _parameters(args)
+    p = parameters_from_args(args)
     if args.out.exists() and not args.out.is_dir():
         raise InputError(f"--out {args.out} exists and is not a directory")
     result = simulate(protocol, p, progress=_progress if sys.stderr.isatty() else None)
@@ -162,7 +146,7 @@ def _run_steps(args) -> int:
     from .analysis.table import format_table, write_csv
     from .experiments import step_ladder
 
-    p = _parameters(args)
+    p = parameters_from_args(args)
     columns, rows = step_ladder(args.amplitude, args.duration, recovery_ms=args.recovery,
                                 temperature_C=args.temperature, params=p)
     if args.csv is not None:
@@ -176,7 +160,7 @@ def _run_steps(args) -> int:
 def _run_reproduce(args) -> int:
     from .report import reproduce
 
-    p = _parameters(args)
+    p = parameters_from_args(args)
     show = sys.stderr.isatty()
 
     def progress(what, done, total):
@@ -195,7 +179,7 @@ def _run_reproduce(args) -> int:
 def _run_params(args) -> int:
     from .model.isometric import isometric_constants
 
-    p = _parameters(args)
+    p = parameters_from_args(args)
     print(f"{'name':<20} {'value':>12}  {'unit':<10} source")
     for name, spec in p.specs.items():
         print(f"{name:<20} {getattr(p, name):>12.6g}  {spec.unit:<10} {spec.source}")

@@ -11,9 +11,10 @@ from __future__ import annotations
 from functools import lru_cache
 
 import numpy as np
+from scipy.optimize import brentq
 
 from .analysis.transients import t1_t2
-from .errors import InputError
+from .errors import InputError, NumericalError
 from .parameters import THESIS, ParameterSet
 from .protocols.loader import HALF_SARCOMERE_NM, LENGTH_STEP_DURATION_MS, MAX_STEP_AMPLITUDE_NM
 from .protocols.schema import Activate, Hold, LengthStep, LoadClamp, Protocol, Ramp
@@ -21,6 +22,7 @@ from .simulation import simulate
 from .simulation.run import SimulationResult
 
 HOLD_BEFORE_MS = 1.0  #: isometric hold before each step (the run starts in the isometric steady state)
+FLOOR_SLACK = 1e-4  #: [T0] T1 counts as at the floor within this (the solver's slack at the floor event)
 CACHE_SIZE = 1024  #: runs kept in memory; a step run with 40 ms of recovery is a few hundred kB
 
 
@@ -66,21 +68,21 @@ def step_ladder(amplitudes_nm, duration_ms: float, recovery_ms: float = 40.0, te
     return columns, np.array(rows)
 
 
-def floor_intercept(duration_ms: float, params: ParameterSet = THESIS, resolution_nm: float = 0.05,
-                    bracket_nm: tuple[float, float] = (1.0, 12.0)) -> float:
-    """The release [nm] at which T1 first reaches the 1% T0 floor: bisection on the amplitude.
+def floor_intercept(duration_ms: float, params: ParameterSet = THESIS,
+                    bracket_nm: tuple[float, float] = (1.0, 14.0)) -> float:
+    """The release [nm] at which T1 first reaches the 1% T0 floor, the thesis's "T1 reaches zero"
+    (Sec. 5.1.2): the root of T1(a) - floor, found by Brent's method to 1e-6 nm.
 
-    The thesis's "T1 reaches zero" (Sec. 5.1.2): with the floor, T1 cannot go below 0.01 T0.
+    A root rather than a bisection on a grid, so that the intercept is smooth in the
+    parameters (the phi fit differentiates it, fitting/dynamic.py).
     """
+    floor = Protocol.tension_floor + FLOOR_SLACK
+    excess = lambda a: length_step(-a, duration_ms, params=params)[0]["T1"] - floor  # noqa: E731
     lo, hi = bracket_nm  # T1 above the floor at lo, at the floor at hi
-    floor = 0.0101  # the 1% floor plus the solver's slack
-    if length_step(-lo, duration_ms, params=params)[0]["T1"] <= floor or \
-            length_step(-hi, duration_ms, params=params)[0]["T1"] > floor:
-        raise InputError(f"T1 does not cross the floor between {lo:g} and {hi:g} nm releases")
-    while hi - lo > resolution_nm:
-        mid = 0.5 * (lo + hi)
-        lo, hi = (lo, mid) if length_step(-mid, duration_ms, params=params)[0]["T1"] <= floor else (mid, hi)
-    return 0.5 * (lo + hi)
+    if excess(lo) <= 0 or excess(hi) > 0:
+        raise NumericalError(f"T1 of {duration_ms:g} ms steps does not reach the floor between {lo:g} and "
+                             f"{hi:g} nm releases")
+    return brentq(excess, lo, hi, xtol=1e-6)
 
 
 @lru_cache(maxsize=CACHE_SIZE)
@@ -94,7 +96,7 @@ def load_clamp(load: float, duration_ms: float, muscle_length_mm: float, ramp_ms
     """
     half_sarcomeres = muscle_length_mm * 1e6 / HALF_SARCOMERE_NM  # at the 2.1 um optimum
     protocol = Protocol(steps=(Hold(hold_ms), LoadClamp(load, ramp_ms, duration_ms, mass, viscosity, half_sarcomeres)),
-                        name=f"load {load:g} T0")
+                        name=f"load {load:g} T0", temperature_C=params.temperature_ref)
     return simulate(protocol, params)
 
 
@@ -102,10 +104,11 @@ def load_clamp(load: float, duration_ms: float, muscle_length_mm: float, ramp_ms
 def isovelocity(velocity_um_s: float, duration_ms: float, params: ParameterSet = THESIS,
                 tension_floor: float = 0.01) -> SimulationResult:
     """An isovelocity ramp from the isometric tetanus."""
-    return simulate(Protocol(steps=(Ramp(velocity_um_s, duration_ms),), tension_floor=tension_floor), params)
+    return simulate(Protocol(steps=(Ramp(velocity_um_s, duration_ms),), tension_floor=tension_floor,
+                             temperature_C=params.temperature_ref), params)
 
 
 @lru_cache(maxsize=16)
 def tetanus(duration_ms: float, params: ParameterSet = THESIS) -> SimulationResult:
     """Activation from rest at fixed length (Sec. 5.2)."""
-    return simulate(Protocol(steps=(Activate(duration_ms),)), params)
+    return simulate(Protocol(steps=(Activate(duration_ms),), temperature_C=params.temperature_ref), params)

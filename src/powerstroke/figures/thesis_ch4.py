@@ -11,6 +11,8 @@ against the reference data (noted on each figure).
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 
 from ..analysis.hill import hill_energy_rate, hill_tension
@@ -26,10 +28,12 @@ NORMALISED = "the thesis normalised these curves by their maxima; powerstroke di
 HILL_SPEEDS = np.linspace(0.05, 1.0, 20)  #: shortening speeds [V_m] at which Hill's equations are drawn as dots
 
 
+@lru_cache(maxsize=4)
 def _velocity_sweep(p: ParameterSet):
-    """Shortening to the zero-tension speed, then stretch to V_m, dense near A66 (slow stretch)."""
+    """Figs. 4.5-4.8 share one sweep: shortening to the zero-tension speed, then stretch to V_m,
+    dense near A66 (slow stretch). Returns (v / V_m, the steady state, the index of v = 0)."""
     u = np.unique(np.concatenate([np.linspace(-1.05, 0.0, 106), np.geomspace(1e-4, 0.1, 120), np.linspace(0.1, 1.0, 91)]))
-    return u, steady_state(u * p.V_m, params=p)
+    return u, steady_state(u * p.V_m, params=p), int(np.flatnonzero(u == 0.0)[0])
 
 
 def fig_4_2(p: ParameterSet) -> FigureData:
@@ -90,9 +94,8 @@ def fig_4_4(p: ParameterSet) -> FigureData:
 
 
 def fig_4_5(p: ParameterSet) -> FigureData:
-    u, s = _velocity_sweep(p)
+    u, s, i0 = _velocity_sweep(p)
     iso = isometric_constants(p)
-    s0 = steady_state([0.0], params=p)
     return FigureData(
         "4.5", "The model predictions for muscle energy liberation rate (thick line), actomyosin cycle period (thin "
         "line) and number of cross-bridges in the actomyosin cycle (dotted line) as functions of filament sliding "
@@ -101,8 +104,8 @@ def fig_4_5(p: ParameterSet) -> FigureData:
         REFERENCE,
         (Panel(VELOCITY, "relative to isometric", (
             Series("energy rate / E0, Eq. 4.26", u, s.energy_rate / iso.E0, "thick"),
-            Series("T_am / T_am0, Eq. 4.29", u, s.T_am / s0.T_am[0], "thin"),
-            Series("N_am / N_am0, Eq. 4.33", u, s.N_am / s0.N_am[0], "dotted"),
+            Series("T_am / T_am0, Eq. 4.29", u, s.T_am / s.T_am[i0], "thin"),
+            Series("N_am / N_am0, Eq. 4.33", u, s.N_am / s.N_am[i0], "dotted"),
             Series("Hill 1964, E / E0", -HILL_SPEEDS, hill_energy_rate(HILL_SPEEDS) / p.E0_ratio, "dots", "tab:blue"),
             Series("Curtin & Davies 1975 as quoted: minimum near 0.06 V_m, E0 again near 0.8 V_m (facts, not data)",
                    [0.8], [1.0], "crosses", "tab:red"),
@@ -112,8 +115,7 @@ def fig_4_5(p: ParameterSet) -> FigureData:
 
 
 def fig_4_6(p: ParameterSet) -> FigureData:
-    u, s = _velocity_sweep(p)
-    s0 = steady_state([0.0], params=p)
+    u, s, i0 = _velocity_sweep(p)
     return FigureData(
         "4.6", "The model predictions for muscle tension (thick line), number of strongly attached cross-bridges "
         "(thin line) and mean extension in the elastic elements (dotted line) as functions of filament sliding "
@@ -122,8 +124,8 @@ def fig_4_6(p: ParameterSet) -> FigureData:
         REFERENCE,
         (Panel(VELOCITY, "relative to isometric", (
             Series("tension / T0, Eq. 3.3", u, s.tension / p.T0, "thick"),
-            Series("N_s / N_s0, Eq. 4.4", u, s.N_s / s0.N_s[0], "thin"),
-            Series("x_bar / x_bar_0, Eq. 4.23", u, s.x_bar / s0.x_bar[0], "dotted"),
+            Series("N_s / N_s0, Eq. 4.4", u, s.N_s / s.N_s[i0], "thin"),
+            Series("x_bar / x_bar_0, Eq. 4.23", u, s.x_bar / s.x_bar[i0], "dotted"),
             Series("Hill 1938, a/T0 = 0.18", -HILL_SPEEDS, hill_tension(HILL_SPEEDS), "dots", "tab:blue"),
             Series("Granzier et al. 1989: yield at 1.6 T0 (fact, not data)", [0.2, 1.0], [1.6, 1.6], "dashed", "tab:red"),
             Series("Granzier et al. 1989: yield at 1.8 T0 (fact, not data)", [0.2, 1.0], [1.8, 1.8], "dashed", "tab:red"),
@@ -133,7 +135,7 @@ def fig_4_6(p: ParameterSet) -> FigureData:
 
 
 def fig_4_7(p: ParameterSet) -> FigureData:
-    u, s = _velocity_sweep(p)
+    u, s, _ = _velocity_sweep(p)
     return FigureData(
         "4.7", "The model predictions for F (thin line) and G (dotted line) as functions of v_a.",
         REFERENCE + "; F and G of the actomyosin cycle (Eqs. 4.28, 4.34, 4.4)",
@@ -146,7 +148,7 @@ def fig_4_7(p: ParameterSet) -> FigureData:
 
 
 def fig_4_8(p: ParameterSet) -> FigureData:
-    u, s = _velocity_sweep(p)
+    u, s, _ = _velocity_sweep(p)
     dots = slice(None, None, 12)
     return FigureData(
         "4.8", "The model equations for F(v_a) (line) and G(v_a) (dotted line). The dots represent the F-v_a "

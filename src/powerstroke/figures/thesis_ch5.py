@@ -13,7 +13,7 @@ from ..data import fhs_feature
 from ..experiments import HOLD_BEFORE_MS, length_step, load_clamp, step_ladder
 from ..model.steady import steady_state
 from ..parameters import ParameterSet
-from ..validation.dynamic import FIG_5_9_LOADS, LOAD_STEP_LOADS, fig_5_9_run
+from ..validation.dynamic import FIG_5_9_LOADS, LOAD_STEP_LOADS, fig_5_9_run, load_step_run
 from .data import FigureData, Panel, Series
 
 LADDER_NM = tuple(float(a) for a in np.arange(-14.0, 4.01, 0.5) if a != 0.0)  #: FHS 1977 Fig. 13's range
@@ -23,6 +23,10 @@ FHS_POINTS = "Ford et al. 1977 characteristic point (data/ford1977_features.csv)
 COLORS = ("k", "tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple", "tab:brown", "tab:pink", "tab:gray",
           "tab:olive", "tab:cyan")
 TIME_WINDOW_MS = (-0.5, 15.0)  #: of the step time courses, from the start of the step
+
+
+def _conditions(what: str, p: ParameterSet) -> str:
+    return f"{what} {STEP}; {p.temperature_ref:g} C"
 
 
 def _ladder_series(amplitudes, duration, p, temperature=None, line="thin", tag=""):
@@ -64,23 +68,26 @@ def _time_courses(amplitudes, duration, p, temperatures=(None,), styles=("thin",
             Panel("time from the start of the step [ms]", "x_bar [nm]", tuple(x_bar)))
 
 
+def _time_course_figure(number, caption, amplitudes, duration, p, notes=()) -> FigureData:
+    """Figs. 5.2, 5.4, 5.5: tension and x_bar after steps of one duration at the reference temperature."""
+    return FigureData(number, caption, _conditions(f"{duration:g} ms length steps", p),
+                      _time_courses(amplitudes, duration, p), notes)
+
+
 def fig_5_1(p: ParameterSet) -> FigureData:
     return FigureData(
         "5.1", "T1 and T2 as functions of step amplitude following sudden length changes of 0.2 ms duration. The dots "
         "are the experimental data from Ford et al. (1977).",
-        f"0.2 ms fifth-order length steps {STEP}; 1 C",
+        _conditions("0.2 ms fifth-order length steps", p),
         (_ladder_panel((*_ladder_series(LADDER_NM, 0.2, p),
                         _t1_zero(0.2, "0.2 ms steps"), _t2_zero())),),
     )
 
 
 def fig_5_2(p: ParameterSet) -> FigureData:
-    return FigureData(
+    return _time_course_figure(
         "5.2", "Time course of muscle transient responses to sudden length changes, 2.5, 1.5, 0.5, -1, -2, -3, -4, -5, "
-        "-6 nm/half-sarcomere with 0.2 ms duration.",
-        f"0.2 ms length steps {STEP}; 1 C",
-        _time_courses((2.5, 1.5, 0.5, -1, -2, -3, -4, -5, -6), 0.2, p),
-    )
+        "-6 nm/half-sarcomere with 0.2 ms duration.", (2.5, 1.5, 0.5, -1, -2, -3, -4, -5, -6), 0.2, p)
 
 
 def fig_5_3(p: ParameterSet) -> FigureData:
@@ -88,7 +95,7 @@ def fig_5_3(p: ParameterSet) -> FigureData:
         "5.3", "T1 and T2 as functions of step amplitude following sudden length changes of 1 ms (solid line) and "
         "0.1 ms (dotted line) durations. The dots are the experimental data for T1 and T2 with 1 ms step duration "
         "from Ford et al. (1977).",
-        f"1 ms and 0.1 ms length steps {STEP}; 1 C",
+        _conditions("1 ms and 0.1 ms length steps", p),
         (_ladder_panel((*_ladder_series(LADDER_NM, 1.0, p, tag=", 1 ms"),
                         *_ladder_series(LADDER_NM, 0.1, p, line="dotted", tag=", 0.1 ms"),
                         _t1_zero(0.1, "0.1 ms steps"))),),
@@ -98,20 +105,15 @@ def fig_5_3(p: ParameterSet) -> FigureData:
 
 
 def fig_5_4(p: ParameterSet) -> FigureData:
-    return FigureData(
+    return _time_course_figure(
         "5.4", "Time course of muscle transient responses to sudden length changes, 3, 2, 1, -1, -3, -5, -7, -9, -12 "
-        "nm/half-sarcomere with 1 ms duration.",
-        f"1 ms length steps {STEP}; 1 C",
-        _time_courses((3, 2, 1, -1, -3, -5, -7, -9, -12), 1.0, p),
-    )
+        "nm/half-sarcomere with 1 ms duration.", (3, 2, 1, -1, -3, -5, -7, -9, -12), 1.0, p)
 
 
 def fig_5_5(p: ParameterSet) -> FigureData:
-    return FigureData(
+    return _time_course_figure(
         "5.5", "Time courses of muscle transient responses to sudden length changes, 1.5, 1, 0.5, -0.5, -1, -1.5, -2, "
-        "-3, -4 nm/half-sarcomere with 1 ms duration.",
-        f"1 ms length steps {STEP}; 1 C",
-        _time_courses((1.5, 1, 0.5, -0.5, -1, -1.5, -2, -3, -4), 1.0, p),
+        "-3, -4 nm/half-sarcomere with 1 ms duration.", (1.5, 1, 0.5, -0.5, -1, -1.5, -2, -3, -4), 1.0, p,
         ("the thesis's text attributes the 0.1 ms result to Figs. 5.3 and 5.5, but this caption says 1 ms; "
          "powerstroke follows the caption",),
     )
@@ -121,14 +123,14 @@ def fig_5_6(p: ParameterSet) -> FigureData:
     return FigureData(
         "5.6", "T1 and T2 as functions of step amplitude following sudden length changes of 0.01 ms ramp duration. "
         "The dots are the experimental data for T1 and T2 with 0.2 ms duration from Ford et al. (1977).",
-        f"0.01 ms length steps from 3 to -5 nm {STEP}; 1 C",
+        _conditions("0.01 ms length steps from 3 to -5 nm", p),
         (_ladder_panel((*_ladder_series(FAST_LADDER_NM, 0.01, p),
                         _t1_zero(0.2, "0.2 ms steps"))),),
     )
 
 
 def _load_step_runs(p):
-    return [(load, load_clamp(load, 400.0, 50.0, params=p)) for load in LOAD_STEP_LOADS]
+    return [(load, load_step_run(load, p)) for load in LOAD_STEP_LOADS]
 
 
 def _load_ramp_runs(p):
@@ -140,12 +142,17 @@ def _load_ramp_runs(p):
 LOAD_WINDOW_MS = 150.0  #: shown of the load-clamp time courses
 
 
+def _load_window(r):
+    """The samples shown of a load clamp, time from the load change."""
+    keep = r.t <= LOAD_WINDOW_MS + HOLD_BEFORE_MS
+    return keep, r.t[keep] - HOLD_BEFORE_MS
+
+
 def _load_panels(p, quantity):
     series = []
     for runs, style, tag in ((_load_step_runs(p), "thin", "step, 50 mm"), (_load_ramp_runs(p), "dotted", "3 ms ramp, 10 mm")):
         for i, (load, r) in enumerate(runs):
-            keep = r.t <= LOAD_WINDOW_MS + HOLD_BEFORE_MS
-            t = r.t[keep] - HOLD_BEFORE_MS
+            keep, t = _load_window(r)
             y = r.tension[keep] / r.T0 if quantity == "tension" else r.length[keep]
             series.append(Series(f"{load:g} T0, {tag}", t, y, style, COLORS[i]))
     ylabel = "tension / T0" if quantity == "tension" else "half-sarcomere length change [nm]"
@@ -156,31 +163,32 @@ LOAD_CAPTION_TAIL = ("in external load of 1.4, 1.2, 0.8 and 0.4 times tetanic te
                      "and a constant ratio between system mass and external load (solid line), and in response to 3 ms "
                      "ramp changes with muscle length equal to 10 mm, a system mass equivalent to 0.01 tetanic tension "
                      "and viscosity equal to 0.016 F_m0/V_m (dotted line).")
-LOAD_CONDITIONS = "load clamps from the isometric tetanus after a 1 ms hold; mass as weight in T0; 1 C"
+def _load_conditions(p: ParameterSet) -> str:
+    return f"load clamps from the isometric tetanus after a 1 ms hold; mass as weight in T0; {p.temperature_ref:g} C"
 
 
 def fig_5_7(p: ParameterSet) -> FigureData:
     return FigureData("5.7", "Time course of muscle tension in response to step changes " + LOAD_CAPTION_TAIL,
-                      LOAD_CONDITIONS, _load_panels(p, "tension"),
+                      _load_conditions(p), _load_panels(p, "tension"),
                       ("the thesis draws the steps solid; powerstroke uses thin solid lines",))
 
 
 def fig_5_8(p: ParameterSet) -> FigureData:
     return FigureData("5.8", "Time course of change of half-sarcomere length in response to step changes "
-                      + LOAD_CAPTION_TAIL, LOAD_CONDITIONS, _load_panels(p, "length"))
+                      + LOAD_CAPTION_TAIL, _load_conditions(p), _load_panels(p, "length"))
 
 
 def fig_5_9(p: ParameterSet) -> FigureData:
     series = []
     for i, load in enumerate(FIG_5_9_LOADS):
         r = fig_5_9_run(load, p)
-        keep = r.t <= LOAD_WINDOW_MS + HOLD_BEFORE_MS
-        series.append(Series(f"{load:g} T0", r.t[keep] - HOLD_BEFORE_MS, r.tension[keep] / r.T0, "thin", COLORS[i]))
+        keep, t = _load_window(r)
+        series.append(Series(f"{load:g} T0", t, r.tension[keep] / r.T0, "thin", COLORS[i]))
     return FigureData(
         "5.9", "Time course of muscle tension during transient responses to 4.5 ms ramp changes in external load of "
         "1.3, 1.2, 1.1, 0.4, 0.3, 0.2, 0.1 times tetanic tension with muscle length equal to 10 mm and a system mass "
         "equal to 0.05 tetanic tension.",
-        LOAD_CONDITIONS, (Panel("time from the start of the load ramp [ms]", "tension / T0", tuple(series)),),
+        _load_conditions(p), (Panel("time from the start of the load ramp [ms]", "tension / T0", tuple(series)),),
     )
 
 

@@ -23,8 +23,8 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import InputError
-from ..parameters import THESIS, ParameterSet, load_parameter_file
-from ..parameters.overrides import parse_assignments
+from ..parameters import ParameterSet
+from ..parameters.overrides import add_parameter_options, parameters_from_args
 from .core import FitNotConverged, FitResult
 from .groups import GROUPS, Group
 from .userdata import read_user_csv
@@ -52,15 +52,13 @@ def add_fit_parser(subparsers) -> argparse.ArgumentParser:
     fit.add_argument("--max-evaluations", type=int, default=None, metavar="N",
                      help="stop each optimiser after N function evaluations (scipy's max_nfev, Jacobian "
                      "evaluations not counted); a fit stopped there has not converged")
-    fit.add_argument("--params", type=Path, metavar="FILE.toml", help="TOML file of parameter overrides (the base set)")
-    fit.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
-                     help='override one parameter of the base set, with its unit, e.g. --set "V_m=2.1 um/s"')
+    add_parameter_options(fit)  # the base set the fit starts from
     return fit
 
 
 def run_fit(args) -> int:
     """Run ``powerstroke fit``; 0 on success, 1 if a fit did not converge (input errors raise)."""
-    base = _base_parameters(args)
+    base = parameters_from_args(args)
     if args.max_evaluations is not None and args.max_evaluations < 1:
         raise InputError(f"--max-evaluations {args.max_evaluations}: must be a positive number of evaluations")
     if args.out is not None and args.out.exists() and not args.out.is_dir():
@@ -101,15 +99,6 @@ def run_fit(args) -> int:
             for path in write_result(result, args.out):
                 print(f"wrote {path}")
     return status
-
-
-def _base_parameters(args) -> ParameterSet:
-    p = THESIS
-    if getattr(args, "params", None) is not None:
-        p = load_parameter_file(args.params, p)
-    if getattr(args, "set", None):
-        p = parse_assignments(args.set, p)
-    return p
 
 
 def _starts(items: list[str], base: ParameterSet) -> dict[str, float]:

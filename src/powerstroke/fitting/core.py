@@ -264,7 +264,6 @@ def fit_model(
     u_lo = np.array([c.to_u(v) if not (c.log and v <= 0) else -math.inf for c, v in zip(coords, lower)])
     u_hi = np.array([c.to_u(v) if math.isfinite(v) else math.inf for c, v in zip(coords, upper)])
     u_lo, u_hi = np.minimum(u_lo, u_hi), np.maximum(u_lo, u_hi)  # a negative linear scale cannot occur, but be safe
-    bounded = bool(np.any(np.isfinite(u_lo)) or np.any(np.isfinite(u_hi)))
     if method not in ("auto", "lm", "trf"):
         raise InputError(f"{group or 'fit'}: unknown method {method!r}; allowed: auto, lm, trf")
     if method == "lm" and m < n:

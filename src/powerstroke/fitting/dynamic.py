@@ -7,22 +7,19 @@ is near zero after a 13.5 nm release, and that phase 2 lasts 2-5 ms. The residua
 therefore a feature residual: each feature's model value minus the fact, divided by the
 fact's tolerance (for a range, its midpoint and half-width).
 
-Features are made smooth in the parameters so that a finite-difference Jacobian means
-something: the release at which T1 reaches the floor is a root of T1(a) - floor found by
-Brent's method to 1e-6 nm, not a bisection to a grid.
+Features are smooth in the parameters so that a finite-difference Jacobian means something:
+the release at which T1 reaches the floor is a root found to 1e-6 nm
+(``experiments.floor_intercept``), not a bisection to a grid.
 """
 
 from __future__ import annotations
 
-from scipy.optimize import brentq
-
 from ..data import fhs_feature
-from ..errors import InputError, NumericalError
-from ..experiments import length_step
+from ..errors import InputError
+from ..experiments import floor_intercept, length_step
 from ..parameters import THESIS, THESIS_PRINTED, ParameterSet
 from .core import FitResult, fit_model
 
-FLOOR = 0.0101  #: T1 at the 1% floor, plus the solver's slack (as in experiments.floor_intercept)
 SHORTENING = ("A83", "A84")  #: Eq. 5.9
 LENGTHENING = ("A92", "A94", "A95_low")  #: Eq. 5.10
 #: relative finite-difference step: simulated features are smooth only down to the solver tolerance (1e-8)
@@ -30,15 +27,6 @@ DIFF_STEP = 1e-3
 PHASE2_STEPS_NM = (-4.0, -3.0, -2.0, 1.0, 2.0)  #: 'small steps' of FHS 1977: phase 2 lasts 2-5 ms
 #: T2 of small steps stays near T0: the issue's 0.85-1.2 T0 as midpoint and half-width
 T2_SMALL = (1.025, 0.175)
-
-
-def t1_zero_release(duration_ms: float, p: ParameterSet, bracket=(1.0, 14.0)) -> float:
-    """Release [nm] at which T1 first reaches the floor (root of T1(a) - floor, Brent, 1e-6 nm)."""
-    f = lambda a: length_step(-a, duration_ms, params=p)[0]["T1"] - FLOOR  # noqa: E731
-    lo, hi = bracket
-    if f(lo) <= 0 or f(hi) > 0:
-        raise NumericalError(f"T1 of {duration_ms:g} ms steps does not reach the floor between {lo:g} and {hi:g} nm")
-    return brentq(f, lo, hi, xtol=1e-6)
 
 
 def _features(p: ParameterSet):
@@ -54,8 +42,8 @@ def _features(p: ParameterSet):
         return d["phase2_duration"] if d["returned"] else float(r.t[-1] - r.segments[-1].t0)
     T2 = lambda a: length_step(a, 0.2, params=p)[0]["T2"]  # noqa: E731
     return [
-        ("T1 = floor, 0.2 ms steps [nm]", lambda: t1_zero_release(0.2, p), t1_02, tol_02),
-        ("T1 = floor, 0.1 ms steps [nm]", lambda: t1_zero_release(0.1, p), t1_01, tol_01),
+        ("T1 = floor, 0.2 ms steps [nm]", lambda: floor_intercept(0.2, p), t1_02, tol_02),
+        ("T1 = floor, 0.1 ms steps [nm]", lambda: floor_intercept(0.1, p), t1_01, tol_01),
         (f"T2 after {release:g} nm [T0]", lambda: T2(-release), 0.0, 0.1),
         *((f"phase 2 after a {a:+g} nm step [ms]", (lambda a=a: phase2(a)), mid, half) for a in PHASE2_STEPS_NM),
         *((f"T2 after a {a:+g} nm step [T0]", (lambda a=a: T2(a)), T2_SMALL[0], T2_SMALL[1]) for a in (-2.0, 2.0)),

@@ -57,3 +57,24 @@ def _number_or_text(text: str):
         return float(text)
     except ValueError:
         return text
+
+
+# --- the command line's --params / --set, shared by every sub-command --------------------------
+
+def add_parameter_options(parser) -> None:
+    """Add ``--params FILE.toml`` and ``--set NAME=VALUE`` to an argparse parser."""
+    parser.add_argument("--params", type=Path, metavar="FILE.toml", help="TOML file of parameter overrides")
+    parser.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                        help='override one parameter, with its unit, e.g. --set "V_m=2.1 um/s"')
+
+
+def parameters_from_args(args, base: ParameterSet | None = None) -> ParameterSet:
+    """The thesis set (or ``base``) with the ``--params`` file, then each ``--set``, applied."""
+    from .thesis import THESIS
+
+    p = THESIS if base is None else base
+    if args.params is not None:
+        p = load_parameter_file(args.params, p)
+    if args.set:
+        p = parse_assignments(args.set, p)
+    return p

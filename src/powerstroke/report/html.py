@@ -77,6 +77,11 @@ def _counts(results: list[CheckResult]) -> dict[str, int]:
     return counts
 
 
+def _summary_row(href: str, label: str, c: dict[str, int]) -> str:
+    return (f"<tr><td><a href='{href}'>{label}</a></td><td>{sum(c.values())}</td><td>{c['pass']}</td>"
+            f"<td>{c['fail']}</td><td>{c['known']}</td><td>{c['unexpected']}</td></tr>")
+
+
 CSS = """
 body { font-family: sans-serif; max-width: 70em; margin: 2em auto; line-height: 1.4; color: #222; }
 table { border-collapse: collapse; margin: 0.5em 0 1.5em; font-size: 0.9em; }
@@ -93,15 +98,9 @@ def write_report(path: Path, figures, results: list[CheckResult], meta: dict[str
     for r in results:
         by_figure.setdefault(r.check.figure, []).append(r)
     total = _counts(results)
-    summary_rows = []
-    for fig in figures:
-        c = _counts(by_figure.get(fig.number, []))
-        n = sum(c.values())
-        summary_rows.append(f"<tr><td><a href='#fig{fig.number}'>Fig. {fig.number}</a></td><td>{n}</td>"
-                            f"<td>{c['pass']}</td><td>{c['fail']}</td><td>{c['known']}</td><td>{c['unexpected']}</td></tr>")
-    c = _counts(by_figure.get("", []))
-    summary_rows.append(f"<tr><td><a href='#other'>values without a figure</a></td><td>{sum(c.values())}</td>"
-                        f"<td>{c['pass']}</td><td>{c['fail']}</td><td>{c['known']}</td><td>{c['unexpected']}</td></tr>")
+    rows = [(f"#fig{fig.number}", f"Fig. {fig.number}", fig.number) for fig in figures]
+    rows.append(("#other", "values without a figure", ""))
+    summary_rows = [_summary_row(href, label, _counts(by_figure.get(key, []))) for href, label, key in rows]
     parts = [
         "<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'><title>powerstroke reproduction report</title>",
         f"<style>{CSS}</style></head><body>",

@@ -99,9 +99,9 @@ def _refits(params: ParameterSet, progress=None):
     from ..fitting.groups import GROUPS
 
     fits = []
-    for name, group in GROUPS.items():
+    for i, (name, group) in enumerate(GROUPS.items()):
         if progress:
-            progress(f"fit {name}", 0, 1)
+            progress(f"fit {name}", i, len(GROUPS))
         if group.needs_data:
             fits.append((name, None, "no reference data is bundled (docs/fitting.md)"))
         elif name in NOT_RERUN:

@@ -12,13 +12,14 @@ import numpy as np
 
 from ..analysis.transients import oscillation, rise_time
 from ..data import fhs_feature
-from ..experiments import floor_intercept, isovelocity, length_step, load_clamp, tetanus
+from ..experiments import HOLD_BEFORE_MS, floor_intercept, isovelocity, length_step, load_clamp, tetanus
 from ..model.steady import steady_state
 from ..parameters import ParameterSet
 from .checks import Check, on_figure
 
 FHS = "Ford, Huxley & Simmons 1977"
 SMALL_STEPS_NM = (-2.0, -1.0, 1.0, 2.0)
+RELEASES_NM = (-2.0, -3.0, -4.0)  #: the "small releases" whose phase 2 is checked
 FIG_5_9_LOADS = (1.3, 1.2, 1.1, 0.4, 0.3, 0.2, 0.1)
 LOAD_STEP_LOADS = (0.4, 0.8, 1.2, 1.4)
 ISOVELOCITY_SPEEDS = (-0.95, -0.5, -0.1, 0.1, 0.5, 1.0)  #: [V_m], + = stretch
@@ -28,16 +29,10 @@ def _step(amplitude, duration=0.2, key="T2", **kw):
     return lambda p: float(length_step(amplitude, duration, params=p, **kw)[0][key])
 
 
-def _small_step_T2(which):
+def _extreme(which, key, amplitudes):
+    """min or max of ``key`` over 0.2 ms steps of the given amplitudes."""
     def compute(p):
-        values = [length_step(a, 0.2, params=p)[0]["T2"] for a in SMALL_STEPS_NM]
-        return float(min(values) if which == "min" else max(values))
-    return compute
-
-
-def _phase2_releases(which):
-    def compute(p):
-        values = [length_step(a, 0.2, params=p)[0]["phase2_duration"] for a in (-2.0, -3.0, -4.0)]
+        values = [length_step(a, 0.2, params=p)[0][key] for a in amplitudes]
         return float(min(values) if which == "min" else max(values))
     return compute
 
@@ -64,7 +59,7 @@ def _N_s_settle_time(p):
     """Time after a 3 nm release (0.2 ms) until N_s stays within 2% of its isometric value."""
     _, r = length_step(-3.0, 0.2, recovery_ms=600.0, params=p)
     outside = np.nonzero(np.abs(r.N_s / r.N_s[0] - 1) > 0.02)[0]
-    return float(r.t[outside[-1]] - 1.2)
+    return float(r.t[outside[-1]] - (HOLD_BEFORE_MS + 0.2))
 
 
 def _tetanus_rise(p):
@@ -77,10 +72,15 @@ def _tetanus_x_bar_time(p):
     return float(r.t[np.argmax(r.x_bar >= r.x_bar_0 - 0.05)])
 
 
+def load_step_run(load, p):
+    """Figs. 5.7, 5.8 and 5.10: a load step, 50 mm muscle, mass proportional to the load, 400 ms."""
+    return load_clamp(load, 400.0, 50.0, params=p)
+
+
 def load_step_velocity_ratio(load):
     """Final velocity after a load step (50 mm, mass proportional to load) / chapter 4's at that tension."""
     def compute(p: ParameterSet):
-        r = load_clamp(load, 400.0, 50.0, params=p)
+        r = load_step_run(load, p)
         late = r.t > 300.0
         v = float(np.mean(r.velocity[late]))
         u = np.linspace(-2.2, 2.1, 4301) * p.V_m / 2.1
@@ -92,6 +92,7 @@ def load_step_velocity_ratio(load):
 
 
 def fig_5_9_run(load, p):
+    """Fig. 5.9: a 4.5 ms load ramp, 10 mm muscle, mass 0.05 T0, 300 ms."""
     return load_clamp(load, 300.0, 10.0, ramp_ms=4.5, mass=0.05, params=p)
 
 
@@ -115,7 +116,7 @@ def _warm_minus_cold(key):
     return compute
 
 
-T1_ZERO = "an intercept bisected to 0.05 nm; +/-1 nm is the issue's bound on a feature read off FHS Fig. 13"
+T1_ZERO = "an intercept found to 1e-6 nm; +/-1 nm is the issue's bound on a feature read off FHS Fig. 13"
 T1_ZERO_02, T1_TOL_02, _ = fhs_feature("t1_zero_release", 0.2)
 T1_ZERO_01, T1_TOL_01, _ = fhs_feature("t1_zero_release", 0.1)
 T2_ZERO_RELEASE = fhs_feature("t2_zero_release", 0.2)[0]
@@ -143,18 +144,20 @@ DYNAMIC_CHECKS: tuple[Check, ...] = (
     *on_figure("5.1",
         Check("release at which T1 reaches zero, 0.2 ms steps [nm]", T1_ZERO_02, lambda p: floor_intercept(0.2, p),
               T1_TOL_02, "abs", FHS_DATA, T1_ZERO),
-        Check("min T2 for |step| <= 2 nm, 0.2 ms [T0] >=", 0.85, _small_step_T2("min"), 0, "min", FHS,
-              "T2 stays near T0 for small steps; the issue allows 0.85-1.2"),
-        Check("max T2 for |step| <= 2 nm, 0.2 ms [T0] <=", 1.2, _small_step_T2("max"), 0, "max", FHS,
-              "T2 stays near T0 for small steps; the issue allows 0.85-1.2"),
+        Check("min T2 for |step| <= 2 nm, 0.2 ms [T0] >=", 0.85, _extreme("min", "T2", SMALL_STEPS_NM), 0, "min",
+              FHS, "T2 stays near T0 for small steps; the issue allows 0.85-1.2"),
+        Check("max T2 for |step| <= 2 nm, 0.2 ms [T0] <=", 1.2, _extreme("max", "T2", SMALL_STEPS_NM), 0, "max",
+              FHS, "T2 stays near T0 for small steps; the issue allows 0.85-1.2"),
         Check(f"T2 after a {T2_ZERO_RELEASE:g} nm release, 0.2 ms [T0] <", 0.1, _step(-T2_ZERO_RELEASE), 0, "max",
               FHS_DATA,
               "T2 falls to about zero near one working stroke", known_failure=T2_ZERO),
     ),
     # --- Fig. 5.2: time courses of 0.2 ms steps ---
     *on_figure("5.2",
-        Check("phase 2 after 2-4 nm releases [ms] >=", PHASE2[0], _phase2_releases("min"), 0, "min", FHS_DATA, "2-5 ms"),
-        Check("phase 2 after 2-4 nm releases [ms] <=", PHASE2[1], _phase2_releases("max"), 0, "max", FHS_DATA, "2-5 ms"),
+        Check("phase 2 after 2-4 nm releases [ms] >=", PHASE2[0], _extreme("min", "phase2_duration", RELEASES_NM), 0,
+              "min", FHS_DATA, "2-5 ms"),
+        Check("phase 2 after 2-4 nm releases [ms] <=", PHASE2[1], _extreme("max", "phase2_duration", RELEASES_NM), 0,
+              "max", FHS_DATA, "2-5 ms"),
         Check("phase 2 after a 2 nm stretch [ms] >=", PHASE2[0], _step(2.0, key="phase2_duration"), 0, "min", FHS_DATA,
               "2-5 ms"),
         Check("phase 2 after a 2 nm stretch [ms] <=", PHASE2[1], _step(2.0, key="phase2_duration"), 0, "max", FHS_DATA,
