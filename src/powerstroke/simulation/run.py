@@ -89,7 +89,7 @@ def simulate(protocol: Protocol, params: ParameterSet = THESIS, rtol: float = RT
             y = np.zeros(5)
         if seg.load_controlled:
             # The load starts from the tension the fibre holds when the clamp begins.
-            start = (c.k * y[N_S] * y[X_BAR] + c.A46 * y[V_A]) / c.T0  # tension(), in plain Python
+            start = python_function(tension)(y[X_BAR], y[N_S], y[V_A], c) / c.T0  # plain Python: no compile
             seg = segments[k] = _with_start_load(seg, float(start))
             if seg.mass <= MASSLESS:
                 y[V_A] = sliding_velocity(seg.t0, y, Mode(seg, False, floor), c)
@@ -266,4 +266,4 @@ def _outputs(t, Y, mode: Mode, c: Constants, protocol: Protocol) -> np.ndarray:
     one compiled loop rather than one Python call of ``derivatives`` per sample."""
     spec = _spec(mode.segment, protocol.tension_floor * c.T0)
     return cc.sample_block(np.ascontiguousarray(t, dtype=float), np.ascontiguousarray(Y, dtype=float), spec, c,
-                        bool(mode.slack), bool(mode.pinned))
+                           bool(mode.slack), bool(mode.pinned))
