@@ -85,14 +85,13 @@ def _run_steady(args) -> int:
 
     p = parameters_from_args(args)
     velocities = np.array(args.velocity) if args.velocity else DEFAULT_SWEEP * p.V_m
-    atp = p.atp_ref if args.atp is None else args.atp
     for path in (args.csv, args.plot):
         if path is not None and path.exists() and path.is_dir():
             raise InputError(f"{path} is a directory; give a file name")
     if args.plot is not None and args.plot.suffix.lower() not in (".png", ".svg", ".pdf"):
         raise InputError(f"--plot {args.plot}: the figure must end in .png, .svg or .pdf")
     # Compute everything before writing anything, so a failure leaves no partial output.
-    s = steady_state(velocities, pca=args.pca, atp_mM=atp, sarcomere_length_um=args.sarcomere_length, params=p)
+    s = steady_state(velocities, pca=args.pca, atp_mM=args.atp, sarcomere_length_um=args.sarcomere_length, params=p)
     columns, rows = steady_table(s)
     targets = []
     if args.out is not None:

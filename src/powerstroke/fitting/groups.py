@@ -281,7 +281,7 @@ def fit_energy(
     _check_velocity(data, params)
 
     def predict(p: ParameterSet) -> np.ndarray:
-        E = steady_state(data.x, atp_mM=p.atp_ref, params=p).energy_rate
+        E = steady_state(data.x, params=p).energy_rate
         return E / isometric_constants(p).E0 if data.y_mode == "E0" else E
 
     return fit_model(
@@ -328,7 +328,7 @@ def fit_lengthening(
         middle, half = (YIELD_RANGE[0] + YIELD_RANGE[1]) / 2, (YIELD_RANGE[1] - YIELD_RANGE[0]) / 2
 
         def predict(p: ParameterSet) -> np.ndarray:
-            s = steady_state(np.concatenate([[0.0], v]), atp_mM=p.atp_ref, params=p)
+            s = steady_state(np.concatenate([[0.0], v]), params=p)
             return s.tension_external[1:] / s.tension_external[0]
 
         return fit_model(
@@ -343,7 +343,7 @@ def fit_lengthening(
     relative = data.y_mode == "relative"
 
     def predict(p: ParameterSet) -> np.ndarray:
-        s = steady_state(np.concatenate([[0.0], data.x]), atp_mM=p.atp_ref, params=p)
+        s = steady_state(np.concatenate([[0.0], data.x]), params=p)
         if relative:
             return s.tension_external[1:] / s.tension_external[0]
         return s.tension_external[1:] * _tension_scale(data, p)
@@ -383,8 +383,8 @@ def rate_targets(p: ParameterSet = THESIS, stretch: str = "attachment"):
     v_lo = v_lo[v_lo < p.A66]
     v_hi = RATE_SPEEDS_ABOVE * p.V_m
     v_hi = v_hi[v_hi > p.A66]
-    lo = steady_state(v_lo, atp_mM=p.atp_ref, params=p)
-    hi = steady_state(v_hi, atp_mM=p.atp_ref, params=p)
+    lo = steady_state(v_lo, params=p)
+    hi = steady_state(v_hi, params=p)
     F_hi, G_hi = hi.F_cycle, hi.G_cycle
     if stretch == "attachment":
         iso = isometric_constants(p)

@@ -78,17 +78,18 @@ def steady_state(
     velocity_um_s,
     *,
     pca: float = 4.5,
-    atp_mM: float = 5.0,
+    atp_mM: float | None = None,
     sarcomere_length_um: float = 2.1,
     params: ParameterSet = THESIS,
 ) -> SteadyState:
-    """Steady state at sliding velocities ``velocity_um_s`` (um/s per half-sarcomere, + = stretch).
+    """Steady state at sliding velocities ``velocity_um_s`` (um/s per half-sarcomere, + = stretch),
+    at [ATP] ``atp_mM`` (default: the parameter set's reference, atp_ref).
 
     Valid from the zero-tension shortening speed (1.05 V_m) upward; stretch faster than V_m
     extrapolates the thesis's fits and is flagged in ``extrapolated``.
     """
     p = params
-    cond = Conditions(pca=pca, atp_mM=atp_mM, sarcomere_length_um=sarcomere_length_um)
+    cond = Conditions(pca=pca, atp_mM=p.atp_ref if atp_mM is None else atp_mM, sarcomere_length_um=sarcomere_length_um)
     iso = isometric_constants(p)
     v = np.atleast_1d(np.asarray(velocity_um_s, dtype=float))  # um/s == nm/ms
     _check_velocity(v, p)
