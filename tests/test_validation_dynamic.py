@@ -22,3 +22,30 @@ def test_dynamic_check(check):
         f"{check.name}: powerstroke {result.value:.5g}, expected {check.kind} {check.expected:g} "
         f"(tol {check.tolerance:g}); {check.reason}"
     )
+
+
+def test_t2_of_large_releases_is_bounded_by_activation_from_rest():
+    """Why the 13.5 nm check is a known failure (docs/thesis-decoding.md section 12).
+
+    A release that drives x_bar to 0 can at best detach every bridge. What follows is then an
+    activation from rest (N_s = 0, x_bar = 0, fixed length): while x_bar climbs back to x_bar_0,
+    F re-attaches bridges. The tetanus from rest gives that tension when x_bar returns, a lower
+    bound on T2 whatever phi is (at v_a = 0 Eq. 5.9 leaves D = 1). The bound is 0.112 T0, above the
+    fact's 0.1; this test fails, and tells whoever changes the model to revisit the xfail, if it drops.
+    """
+    import numpy as np
+
+    from powerstroke.analysis.transients import X_BAR_RETURN_NM
+    from powerstroke.experiments import length_step, tetanus
+    from powerstroke.simulation.run import initial_state
+
+    r = tetanus(800.0)
+    N_iso, x_iso = initial_state(r.constants)[:2]
+    target = r.x_bar_0 - X_BAR_RETURN_NM
+    i = int(np.argmax(r.x_bar >= target))
+    bound = np.interp(target, r.x_bar[i - 1:i + 1], r.tension[i - 1:i + 1]) / (r.constants.k * N_iso * x_iso)
+    # 0.005: the bound moves by less than 1e-3 with the solver tolerance; more means the model changed
+    assert bound == pytest.approx(0.112, abs=0.005)
+    assert bound > 0.1
+    d, _ = length_step(-13.5, 0.2)
+    assert d["T2"] >= bound  # the floor keeps N_s higher than the all-detached bound, never lower

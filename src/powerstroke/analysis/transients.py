@@ -29,6 +29,9 @@ FINAL_SAMPLES = 0.02  #: rise_time: the final value is the mean of this fraction
 SETTLING_BAND = 0.02  #: oscillation: settled = within 2 % of the final value
 PERSISTENT_RATIO = 0.5  #: oscillation: last-quarter / first-quarter peak-to-peak for "persistent"
 CROSSING_HYSTERESIS = 0.01  #: oscillation: a zero crossing must swing +/- this x first-quarter p-p
+#: T2: "x_bar had approximately reached its isometric steady-state value" = within this of x_bar_0 [nm]
+#: (about 2% of x_bar_0; how T2 after large releases depends on it: docs/thesis-decoding.md section 12)
+X_BAR_RETURN_NM = 0.15
 
 
 # --- input checks -------------------------------------------------------------------------
@@ -105,7 +108,7 @@ def _mean_over(t: np.ndarray, y: np.ndarray, a: float, b: float) -> float:
 # --- T1 and T2 --------------------------------------------------------------------------------
 
 def t1_t2(t, tension, x_bar, step_start: float, step_end: float, x_bar_0: float, amplitude: float,
-          tol_nm: float = 0.15) -> dict:
+          tol_nm: float = X_BAR_RETURN_NM) -> dict:
     """T1, T2 and the duration of phase 2 of a length step (thesis Sec. 5.2).
 
     T1: "The minimum tension during shortening and the maximum tension during lengthening were

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..analysis.transients import oscillation, rise_time
+from ..analysis.transients import X_BAR_RETURN_NM, oscillation, rise_time
 from ..data import fhs_feature
 from ..experiments import HOLD_BEFORE_MS, floor_intercept, isovelocity, length_step, load_clamp, tetanus
 from ..model.steady import steady_state
@@ -68,8 +68,11 @@ def _tetanus_rise(p):
 
 
 def _tetanus_x_bar_time(p):
+    """Time from rest until x_bar first comes within X_BAR_RETURN_NM of x_bar_0 (as T2 reads it)."""
     r = tetanus(800.0, p)
-    return float(r.t[np.argmax(r.x_bar >= r.x_bar_0 - 0.05)])
+    target = r.x_bar_0 - X_BAR_RETURN_NM
+    i = int(np.argmax(r.x_bar >= target))
+    return float(np.interp(target, r.x_bar[i - 1:i + 1], r.t[i - 1:i + 1]))
 
 
 def load_step_run(load, p):
@@ -122,8 +125,12 @@ T1_ZERO_01, T1_TOL_01, _ = fhs_feature("t1_zero_release", 0.1)
 T2_ZERO_RELEASE = fhs_feature("t2_zero_release", 0.2)[0]
 PHASE2 = (fhs_feature("phase2_min")[0], fhs_feature("phase2_max")[0])
 FHS_DATA = "data/ford1977_features.csv"
-T2_ZERO = ("T2 after a 13.5 nm release is 0.25 T0: N_s does not collapse while the fibre is held at the "
-           "1% floor (docs/thesis-decoding.md section 8)")
+T2_ZERO = ("T2 after a 13.5 nm release is 0.25 T0; no phi and no floor reading reaches 0.1 with T2 taken "
+           "0.15 nm from x_bar_0: even with every bridge detached, F re-attaches 0.11 N_s0 while x_bar climbs back from 0, as in activation from rest "
+           "(docs/thesis-decoding.md section 12)")
+
+CLIMB = ("x_bar takes 5.1 ms, not about 3: at v_a = 0, D = 1 and x_bar climbs at -v*(x_bar), set by chapter 4's "
+         "V_m; only a sign change of A85 could speed it (docs/thesis-decoding.md section 12)")
 
 DYNAMIC_CHECKS: tuple[Check, ...] = (
     # --- Sec. 5.1-5.2 without a figure: isovelocity steady states and the tetanus ---
@@ -133,8 +140,9 @@ DYNAMIC_CHECKS: tuple[Check, ...] = (
           for u in ISOVELOCITY_SPEEDS),
         Check("tetanus rise time to 90% [ms]", 200.0, _tetanus_rise, 0.3, "rel", "thesis Sec. 5.2",
               "'a 200 ms rise time' without saying which fraction counts as risen; 30% covers t80-t95"),
-        Check("x_bar reaches x_bar_0 after activation [ms] <=", 8.0, _tetanus_x_bar_time, 0, "max",
-              "thesis Sec. 5.2", "x_bar relaxes in a few ms while N_s rises"),
+        Check("x_bar goes from 0 to x_bar_0 after activation [ms]", 3.0, _tetanus_x_bar_time, 1.0, "abs",
+              "thesis Sec. 5.3.1", "'about 3 ms' while N_s takes about 200 ms; 'about' read as +/- 1 ms",
+              known_failure=CLIMB),
         Check("N_s settles after a 3 nm release [ms] >=", 100.0, _N_s_settle_time, 0, "min", "thesis Sec. 5.3.1",
               "'about 200 ms'; 100-400 ms"),
         Check("N_s settles after a 3 nm release [ms] <=", 400.0, _N_s_settle_time, 0, "max", "thesis Sec. 5.3.1",
