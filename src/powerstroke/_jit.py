@@ -7,30 +7,53 @@ Two decorators:
 
 numba does not notice when a function *called by* a cached one changes, so the disk cache is
 kept in a folder keyed by a hash of powerstroke's compiled sources: any change to them starts a
-fresh cache, never a stale one.
+fresh cache, never a stale one. The folders of older sources are pruned: the KEEP_CACHES most
+recently used stay (several installed versions may share the cache root).
 """
 
 from __future__ import annotations
 
 import hashlib
 import os
+import shutil
 import sys
 from pathlib import Path
 
 _COMPILED_SOURCES = ("model/transient.py", "simulation/compiled.py", "_jit.py")
+KEEP_CACHES = 3  #: numba cache folders kept under the cache root, most recently used first
 
 
-def _cache_dir() -> str:
+def _cache_dir() -> Path:
     root = Path(__file__).parent
     digest = hashlib.sha256()
     for name in _COMPILED_SOURCES:
         digest.update((root / name).read_bytes())
     base = Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "powerstroke"
-    return str(base / f"numba-{digest.hexdigest()[:16]}")
+    return base / f"numba-{digest.hexdigest()[:16]}"
+
+
+def prune_caches(current: Path, keep: int = KEEP_CACHES) -> list[Path]:
+    """Mark ``current`` as used and delete all but the ``keep`` most recently used sibling
+    ``numba-*`` folders; returns the deleted ones. Best effort: a folder that cannot be
+    touched or removed (another process, permissions) is left alone."""
+    try:
+        current.mkdir(parents=True, exist_ok=True)
+        os.utime(current)
+        folders = sorted(current.parent.glob("numba-*"), key=lambda f: f.stat().st_mtime, reverse=True)
+    except OSError:
+        return []
+    removed = []
+    for old in (f for f in folders[keep:] if f != current):
+        shutil.rmtree(old, ignore_errors=True)
+        if not old.exists():
+            removed.append(old)
+    return removed
 
 
 if "numba" not in sys.modules and "NUMBA_CACHE_DIR" not in os.environ:
-    os.environ["NUMBA_CACHE_DIR"] = _cache_dir()
+    _folder = _cache_dir()
+    prune_caches(_folder)
+    os.environ["NUMBA_CACHE_DIR"] = str(_folder)
 
 try:
     from numba import njit as _numba_njit

@@ -20,3 +20,12 @@ def fhs_feature(feature: str, step_duration_ms: float = 0.2) -> tuple[float, flo
         if row["feature"] == feature and float(row["step_duration_ms"]) == step_duration_ms:
             return float(row["value"]), float(row["tolerance"]), row["provenance"]
     raise KeyError(f"no FHS feature {feature!r} for {step_duration_ms:g} ms steps in ford1977_features.csv")
+
+
+def atp_maximum_mM() -> float:
+    """[ATP] of Cooke & Bialek's maximum [mM], which their tensions are relative to (40 uM).
+
+    The model's N3 (Eq. 4.15) falls monotonically from [ATP] = 0 and has no maximum of its own,
+    so figures and checks take model and data relative to this point (as the force-atp fit does)."""
+    rows = load_reference("cooke_bialek1979_points.csv")
+    return float(max(rows, key=lambda row: float(row["relative_tension"]))["atp_mM"])

@@ -16,7 +16,7 @@ from functools import lru_cache
 import numpy as np
 
 from ..analysis.hill import hill_energy_rate, hill_tension
-from ..data import load_reference
+from ..data import atp_maximum_mM, load_reference
 from ..model.isometric import isometric_constants
 from ..model.steady import steady_state
 from ..parameters import ParameterSet
@@ -77,14 +77,16 @@ def fig_4_3(p: ParameterSet) -> FigureData:
 
 def fig_4_4(p: ParameterSet) -> FigureData:
     atp = np.geomspace(0.02, 10.0, 121)
-    ref = steady_state([0.0], atp_mM=0.05, params=p).tension[0]
+    at_max = atp_maximum_mM()  # the data's maximum; the model's N3 has none of its own
+    ref = steady_state([0.0], atp_mM=at_max, params=p).tension[0]
     t = np.array([steady_state([0.0], atp_mM=a, params=p).tension[0] for a in atp]) / ref
     rows = load_reference("cooke_bialek1979_points.csv")
     return FigureData(
         "4.4", "The predicted relation between muscle tension and ATP concentration. The dots are from Cooke and "
         "Bialek (1979).",
-        "isometric, pCa 4.5, sarcomere length 2.1 um; Eq. 4.15; tension relative to 50 uM ATP",
-        (Panel("[ATP] [mM]", "tension / tension at 50 uM", (
+        f"isometric, pCa 4.5, sarcomere length 2.1 um; Eq. 4.15; tension relative to {at_max * 1e3:g} uM ATP "
+        "(the data's maximum)",
+        (Panel("[ATP] [mM]", f"tension / tension at {at_max * 1e3:g} uM", (
             Series("powerstroke, Eq. 4.15", atp, t, "thick"),
             Series("Cooke & Bialek 1979 (as quoted, data/cooke_bialek1979_points.csv)",
                    [float(r["atp_mM"]) for r in rows], [float(r["relative_tension"]) for r in rows], "dots",

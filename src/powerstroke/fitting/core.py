@@ -50,8 +50,7 @@ import numpy as np
 from scipy.optimize import least_squares
 
 from ..errors import InputError, NumericalError, ParameterError
-from ..parameters import THESIS_PRINTED, ParameterSet
-from ..parameters._spec import _unknown
+from ..parameters import THESIS_PRINTED, ParameterSet, unknown_parameter_message
 
 RCOND = 1e-8  #: relative singular value below which J is singular in that direction (see module doc)
 NULL_COMPONENT = 0.1  #: a parameter takes part in a near-null direction if its component is >= this
@@ -235,10 +234,10 @@ def fit_model(
         raise InputError(f"{group or 'fit'}: parameter {duplicates[0]!r} is listed twice")
     for name in names:
         if name not in params.specs:
-            raise InputError(f"{group or 'fit'}: " + _unknown(name, params.specs))
+            raise InputError(f"{group or 'fit'}: " + unknown_parameter_message(name, params.specs))
     for name in list(start or {}) + list(bounds or {}):
         if name not in names:
-            hint = _unknown(name, params.specs) if name not in params.specs else f"{name!r} is not fitted"
+            hint = unknown_parameter_message(name, params.specs) if name not in params.specs else f"{name!r} is not fitted"
             raise InputError(f"{group or 'fit'}: start or bounds given for {hint}; fitted: {', '.join(names)}")
 
     observed = np.array(observed, dtype=float)  # copies: the result's arrays are made read-only

@@ -59,7 +59,7 @@ class ParameterSet:
             raise ParameterError(f"parameter set lacks {', '.join(sorted(missing))}")
         for key, value in values.items():
             if key not in specs:
-                raise ParameterError(_unknown(key, specs))
+                raise ParameterError(unknown_parameter_message(key, specs))
             specs[key].check(float(value))
         object.__setattr__(self, "_specs", MappingProxyType(specs))
         object.__setattr__(self, "_values", MappingProxyType({k: float(values[k]) for k in specs}))
@@ -94,7 +94,7 @@ class ParameterSet:
         """A variant with some values replaced (internal units). Bounds are enforced."""
         for key in values:
             if key not in self._specs:
-                raise ParameterError(_unknown(key, self._specs))
+                raise ParameterError(unknown_parameter_message(key, self._specs))
         merged = {**self._values, **{k: float(v) for k, v in values.items()}}
         return ParameterSet(self._specs.values(), merged, name if name is not None else self.name + "*")
 
@@ -107,7 +107,7 @@ class ParameterSet:
         prefix = f"{origin}: " if origin else ""
         for key, text in quantities.items():
             if key not in self._specs:
-                raise ParameterError(prefix + _unknown(key, self._specs))
+                raise ParameterError(prefix + unknown_parameter_message(key, self._specs))
             try:
                 converted[key] = self._specs[key].check(to_internal(text, self._specs[key].unit, key))
             except ParameterError as err:
@@ -115,7 +115,8 @@ class ParameterSet:
         return self.replace(**converted)
 
 
-def _unknown(key: str, specs: Mapping[str, Parameter]) -> str:
+def unknown_parameter_message(key: str, specs: Mapping[str, Parameter]) -> str:
+    """One-line message for an unknown parameter name, with the closest names as a hint."""
     import difflib
 
     close = difflib.get_close_matches(key, specs.keys(), n=3)

@@ -6,7 +6,7 @@ import tomllib
 from pathlib import Path
 
 from ..errors import ParameterError
-from ._spec import ParameterSet, _unknown
+from ._spec import ParameterSet, unknown_parameter_message
 
 
 def load_parameter_file(path: str | Path, base: ParameterSet) -> ParameterSet:
@@ -35,7 +35,7 @@ def load_parameter_file(path: str | Path, base: ParameterSet) -> ParameterSet:
             raise ParameterError(f"{path}: unknown top-level key {extra[0]!r}; allowed: [parameters]")
     for key, value in table.items():
         if key not in base.specs:
-            raise ParameterError(f"{path}: " + _unknown(key, base.specs))
+            raise ParameterError(f"{path}: " + unknown_parameter_message(key, base.specs))
         if isinstance(value, dict):
             raise ParameterError(f"{path}: {key}: expected a quantity such as \"2.1 um/s\", got a table")
     return base.with_quantities(table, origin=str(path))

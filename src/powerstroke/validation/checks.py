@@ -15,7 +15,7 @@ import numpy as np
 from scipy.optimize import brentq
 
 from ..analysis.hill import hill_energy_rate, hill_tension
-from ..data import load_reference
+from ..data import atp_maximum_mM, load_reference
 from ..model.isometric import isometric_constants
 from ..model.steady import steady_state
 from ..parameters import THESIS, ParameterSet
@@ -129,7 +129,7 @@ def _pca50(p):
 
 def _atp_ratio(atp):
     def compute(p):
-        ref = float(steady_state([0.0], atp_mM=0.05, params=p).tension[0])
+        ref = float(steady_state([0.0], atp_mM=atp_maximum_mM(), params=p).tension[0])
         return float(steady_state([0.0], atp_mM=atp, params=p).tension[0]) / ref
     return compute
 
@@ -192,7 +192,7 @@ STEADY_CHECKS: tuple[Check, ...] = (
     # --- Fig. 4.4, force-[ATP] ---
     *on_figure("4.4",
         *(
-            Check(f"force at {float(row['atp_mM']):g} mM ATP / force at 50 uM", float(row["relative_tension"]),
+            Check(f"force at {float(row['atp_mM']):g} mM ATP / force at the data's maximum ({atp_maximum_mM() * 1e3:g} uM)", float(row["relative_tension"]),
                   _atp_ratio(float(row["atp_mM"])), 0.06, "abs", "Cooke & Bialek 1979 (data/cooke_bialek1979_points.csv)",
                   "the quoted percentages are read off a figure; 0.06 is the issue's bound")
             for row in load_reference("cooke_bialek1979_points.csv") if float(row["atp_mM"]) >= 1.0
