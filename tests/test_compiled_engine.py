@@ -25,11 +25,22 @@ def clamp(load, duration, muscle_mm, **extra):
              **extra}]
 
 
+TIME_SLACK_MS = 1e-5  #: the engines may place a fast transient up to 10 ns apart (see tension_gap)
+
+
 def tension_gap(steps, head=None):
-    """Largest |tension difference| / T0 between the engines at the compiled engine's samples, and the runs."""
+    """Largest tension difference / T0 between the engines at the compiled engine's samples, and the runs.
+
+    Each sample is compared with LSODA's tension within +/- TIME_SLACK_MS of it (the closest
+    value there). Where tension changes slowly this is the plain difference. Where x_bar sweeps
+    through x_bar_0 at hundreds of nm/ms (the light-mass clamp: 345 nm/ms, tension changing by
+    900 T0/ms) a timing difference of 4 ns alone is 3.6e-3 T0, which says nothing of the shape.
+    """
     protocol = protocol_from_dict({"protocol": head or {}, "step": steps})
     fast, slow = simulate(protocol), simulate(protocol, engine="lsoda")
-    return np.max(np.abs(fast.tension - np.interp(fast.t, slow.t, slow.tension))) / THESIS.T0, fast, slow
+    shifts = np.linspace(-TIME_SLACK_MS, TIME_SLACK_MS, 41)
+    gaps = np.min([np.abs(fast.tension - np.interp(fast.t + s, slow.t, slow.tension)) for s in shifts], axis=0)
+    return float(np.max(gaps)) / THESIS.T0, fast, slow
 
 
 LOAD_CLAMPS = {
@@ -44,8 +55,11 @@ LOAD_CLAMPS = {
     "massless step to 0.5 T0": clamp(0.5, 20.0, 10.0, mass=0.0),
     # a light mass on a short fibre: v_a relaxes within 3e-4 ms (stiff: Rodas5P)
     "light mass 1e-6 T0, 2 mm": clamp(0.5, 20.0, 2.0, mass=1e-6),
-    # a light load: x_bar reaches 0, is held there and released (two pin events)
-    "light load, x_bar pinned": clamp(0.05, 10.0, 5.0, mass=0.01),
+    # a light load: x_bar reaches 0, is held there and released (two pin events). 5 ms: later the
+    # mass swings back and stretches a fibre whose bridges have nearly all detached (N_s ~ 0.2% N_s0);
+    # that trajectory is ill-conditioned (its length moves by 7% when both engines tighten their
+    # tolerances 100-fold), so no engine comparison can be made there
+    "light load, x_bar pinned": clamp(0.05, 5.0, 5.0, mass=0.01),
 }
 
 

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from powerstroke import InputError
-from powerstroke.fitting.dynamic import LENGTHENING, _features, fit_length_steps, fit_phi
+from powerstroke.fitting.dynamic import LENGTHENING, _features, fit_length_steps, fit_phi, printed_start
 from powerstroke.parameters import THESIS, THESIS_PRINTED
 
 
@@ -16,12 +16,12 @@ def cost(p):
 
 @pytest.fixture(scope="module")
 def refit():
-    return fit_phi(THESIS, method="trf")
+    return fit_phi(THESIS, start=printed_start(), method="trf")
 
 
 def test_refit_from_the_printed_reading_fixes_the_stretch_recovery(refit):
-    """From the printed A92, A94, A95_low (cost 7.07, phase 2 after +2 nm = 7.2 ms) the fit
-    halves the cost and brings phase 2 after a 2 nm stretch into FHS's 2-5 ms."""
+    """From the printed A92, A94, A95_low (cost 10.86, phase 2 after +2 nm = 7.2 ms) the fit
+    more than halves the cost and brings phase 2 after a 2 nm stretch into FHS's 2-5 ms."""
     assert cost(THESIS_PRINTED) > 6.5
     assert refit.cost < 0.6 * cost(THESIS_PRINTED)
     stretch = dict(zip(refit.labels, refit.predicted))["phase 2 after a +2 nm step [ms]"]
@@ -31,12 +31,12 @@ def test_refit_from_the_printed_reading_fixes_the_stretch_recovery(refit):
 
 
 def test_adopted_constants_are_no_worse_than_the_refit(refit):
-    """The default set carries the lowest-cost minimum found (several exist, costs 3.76-3.85);
-    a refit from the printed start must not find a clearly better one (margin 0.01 of cost 3.8,
-    the spread of the solver's features)."""
+    """The default set carries the lowest minimum found (cost 4.134, from two starts away from the
+    printed readings); the refit from the printed start stops in a worse one (4.32). It must not
+    find a clearly better one (margin 0.01, the spread of the solver's features)."""
     assert cost(THESIS) <= refit.cost + 0.01
 
 
-def test_length_steps_group_refuses_user_data():
+def test_length_steps_group_refuses_data_of_another_kind():
     with pytest.raises(InputError, match="length-steps"):
         fit_length_steps(data=object())

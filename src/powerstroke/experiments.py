@@ -23,6 +23,7 @@ from .simulation.run import SimulationResult
 
 HOLD_BEFORE_MS = 1.0  #: isometric hold before each step (the run starts in the isometric steady state)
 FLOOR_SLACK = 1e-4  #: [T0] T1 counts as at the floor within this (the solver's slack at the floor event)
+LINEAR_STEPS_NM = (1.0, 2.0)  #: 'small steps' over which T1 is nearly linear (FHS 1977): t1_chord_ratio
 CACHE_SIZE = 1024  #: runs kept in memory; a step run with 40 ms of recovery is a few hundred kB
 
 
@@ -83,6 +84,17 @@ def floor_intercept(duration_ms: float, params: ParameterSet = THESIS,
         raise NumericalError(f"T1 of {duration_ms:g} ms steps does not reach the floor between {lo:g} and "
                              f"{hi:g} nm releases")
     return brentq(excess, lo, hi, xtol=1e-6)
+
+
+def t1_chord_ratio(step_nm: float, duration_ms: float, params: ParameterSet = THESIS) -> float:
+    """Chord slope of T1 for a stretch of ``step_nm`` over that for a release of the same size.
+
+    FHS 1977: T1 is nearly linear in step size for small steps, so this ratio is near 1. It is
+    (T1(+a) - 1) / (1 - T1(-a)), with T1 relative to the isometric tension.
+    """
+    stretch = length_step(step_nm, duration_ms, params=params)[0]["T1"] - 1.0
+    release = 1.0 - length_step(-step_nm, duration_ms, params=params)[0]["T1"]
+    return stretch / release
 
 
 @lru_cache(maxsize=CACHE_SIZE)

@@ -57,6 +57,7 @@ NULL_COMPONENT = 0.1  #: a parameter takes part in a near-null direction if its 
 CORRELATION_LIMIT = 0.95  #: |correlation| above which two parameters are not separately identifiable
 JACOBIAN_STEP = 1e-5  #: central-difference step in the internal coordinate u (relative for log-scaled)
 LM_BUDGET = 200  #: LM iterations (scipy's nfev, Jacobians not counted) before trf takes over (the groups need < 100)
+_DEFAULT_DIFF_STEP = float(np.sqrt(np.finfo(float).eps))  #: forward-difference step without diff_step
 _PENALTY = 1e6  #: residual given to a trial point the model refuses (so that the step is rejected)
 
 
@@ -194,6 +195,16 @@ class _Coordinate:
         return value if self.log else self.scale
 
 
+def _linear_scale(name: str, start: float) -> float:
+    """Unit of a linear coordinate: the larger of the start and the thesis's printed magnitude.
+
+    A start near zero (a re-identified A94 is -1.2 ms^2 against the printed 27) would otherwise
+    make the finite-difference step so small that simulated residuals, smooth only to the
+    solver's tolerance, give a Jacobian of noise and the fit stalls where it began."""
+    printed = THESIS_PRINTED.values().get(name, 0.0)
+    return max(abs(start), abs(printed)) or 1.0
+
+
 def fit_model(
     predict: Callable[[ParameterSet], np.ndarray],
     observed,
@@ -256,8 +267,8 @@ def fit_model(
 
     start_values, lower, upper = _start_and_bounds(params, names, start or {}, bounds or {}, group)
     coords = tuple(
-        _Coordinate(log=True, scale=1.0) if lo >= 0 and s0 > 0 else _Coordinate(log=False, scale=abs(s0) or 1.0)
-        for s0, lo in zip(start_values, lower)
+        _Coordinate(log=True, scale=1.0) if lo >= 0 and s0 > 0 else _Coordinate(log=False, scale=_linear_scale(name, s0))
+        for name, s0, lo in zip(names, start_values, lower)
     )
     u0 = np.array([c.to_u(v) for c, v in zip(coords, start_values)])
     u_lo = np.array([c.to_u(v) if not (c.log and v <= 0) else -math.inf for c, v in zip(coords, lower)])
@@ -312,11 +323,22 @@ def fit_model(
     if not np.all(np.isfinite(first)):
         raise NumericalError(f"{group or 'fit'}: the model gives a non-finite value at the start")
 
+    last = {}  # the residual at the latest point, which least_squares asks the Jacobian at next
+
+    def remembered_residual(u):
+        r = residual(u)
+        last["u"], last["r"] = u.copy(), r
+        return r
+
+    def jacobian(u):
+        r0 = last["r"] if "u" in last and np.array_equal(last["u"], u) else residual(u)
+        return _forward_jacobian(residual, u, r0, u_lo, u_hi, diff_step or _DEFAULT_DIFF_STEP)
+
     def solve(how, budget):
-        options = dict(method=how, ftol=tolerance, xtol=tolerance, gtol=tolerance, max_nfev=budget, diff_step=diff_step)
+        options = dict(method=how, ftol=tolerance, xtol=tolerance, gtol=tolerance, max_nfev=budget, jac=jacobian)
         if how != "lm":
             options["bounds"] = (u_lo, u_hi)
-        return least_squares(residual, u0, **options)
+        return least_squares(remembered_residual, u0, **options)
 
     all_notes = list(notes)
     lm_solution = None
@@ -434,6 +456,29 @@ def _start_and_bounds(params, names, start, bounds, group):
         lower.append(lo)
         upper.append(hi)
     return starts, lower, upper
+
+
+def _forward_jacobian(residual, u, r0, u_lo, u_hi, step):
+    """Forward differences in u with the step ``step * max(1, |u_j|)``, the other way at a bound
+    or where the model refuses the point (``residual`` gives the penalty); a zero column if both do.
+
+    The solver's own differences are not used: scipy >= 1.17 takes a relative ``diff_step`` as
+    ``diff_step * |u|``, so near u = 0 (a linear coordinate of a value near zero, or ln 1) the step
+    shrinks to machine precision, far below the noise of a simulated residual, and fits stall."""
+    J = np.zeros((r0.size, u.size))
+    for j in range(u.size):
+        h = step * max(1.0, abs(u[j]))
+        for signed in (h, -h):
+            trial = u.copy()
+            trial[j] += signed
+            if not u_lo[j] <= trial[j] <= u_hi[j]:
+                continue
+            r = residual(trial)
+            if np.all(r == _PENALTY):
+                continue
+            J[:, j] = (r - r0) / signed
+            break
+    return J
 
 
 def _jacobian(residual, u, r, u_lo, u_hi, step=None):

@@ -482,7 +482,8 @@ GROUPS: dict[str, Group] = {
               summary="Eq. 4.41 against lengthening tension (by default the yield facts)"),
         Group("rates", fit_rates, RATES_BELOW + RATES_ABOVE, None,
               summary="Eqs. 4.43-4.46 against the actomyosin cycle's F and G", held={"A17": A17_HELD}),
-        Group("length-steps", fit_length_steps, LENGTHENING, None,
-              summary="phi of Eq. 5.10 against the Ford-Huxley-Simmons features (data/ford1977_features.csv)"),
+        Group("length-steps", fit_length_steps, LENGTHENING, "length-steps",
+              summary="phi of Eq. 5.10 against the Ford-Huxley-Simmons features (data/ford1977_features.csv) "
+              "or your T1/T2 curve"),
     )
 }

@@ -16,6 +16,8 @@ force-pca          pCa (or pCa []), tension [.]             force-pca
 force-atp          atp [concentration], tension [.]         force-atp
 force-velocity     velocity [velocity], tension [.]         lengthening
 energy-velocity    velocity [velocity], energy_rate [.]     energy
+length-steps       amplitude [length], duration [time],     length-steps
+                   T1 [.] and/or T2 [.]
 =================  =======================================  =========================================
 
 Tension is ``[relative]`` (or ``[%]``; relative to the maximum of the curve, see the groups),
@@ -25,6 +27,12 @@ filament (``[pN*nm/ms]``, ``[W]``). ``velocity`` is per half-sarcomere, **positi
 (the package's convention); a column ``shortening_velocity`` is accepted instead, positive for
 shortening, and its sign is flipped on reading. Optional text columns ``provenance`` or ``note``
 are ignored. Units are converted once, here, to the internal nm, ms, pN, mM.
+
+Length-steps data (``LengthStepData``) hold one step per row: ``amplitude`` per
+half-sarcomere (negative = release), the step's ``duration`` (a column, so that steps of
+several durations can share a file) and its T1 and/or T2 as ``[T0]``, ``[relative]`` or ``[%]``,
+all three meaning relative to the isometric tension before the step (Ford, Huxley & Simmons
+1977). An empty T1 or T2 cell means "not measured"; each row needs at least one of them.
 """
 
 from __future__ import annotations
@@ -33,13 +41,14 @@ import csv
 import io
 import math
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 import pint
 
 from ..errors import InputError
+from ..protocols.loader import LENGTH_STEP_DURATION_MS, MAX_STEP_AMPLITUDE_NM
 from ..units import registry
 
 MIN_POINTS = 3  #: fewest data rows a file may hold (a curve needs at least three points)
@@ -64,7 +73,12 @@ _KINDS = {
     ("velocity", "tension"): "force-velocity",
     ("velocity", "energy_rate"): "energy-velocity",
 }
-KINDS = tuple(_KINDS.values())
+LENGTH_STEPS = "length-steps"
+#: length-step columns with a unit: name -> (internal unit, pint dimensionality, example unit)
+_STEP_COLUMNS = {"amplitude": ("nm", "[length]", "nm"), "duration": ("ms", "[time]", "ms")}
+_RATIO_COLUMNS = ("t1", "t2")  #: T1, T2: tension relative to the isometric tension before the step
+_RATIO_UNITS = ("T0", "relative", "%")
+KINDS = (*_KINDS.values(), LENGTH_STEPS)
 _HEADER = re.compile(r"^\s*([A-Za-z_][A-Za-z0-9_]*)\s*(?:\[([^\]]*)\])?\s*$")
 
 
@@ -102,8 +116,74 @@ class UserData:
         return f"{self.source}, line {self.lines[i]}" if self.lines else f"{self.source}, point {i + 1}"
 
 
+#: column names in messages about in-memory length-steps data (a file's own headers replace them)
+_STEP_HEADERS = {"amplitude": "amplitude [nm]", "duration": "duration [ms]", "t1": "T1 [T0]", "t2": "T2 [T0]"}
+
+
+@dataclass(frozen=True, eq=False)
+class LengthStepData:
+    """T1/T2 of length steps, one step per row, in internal units.
+
+    ``amplitude`` [nm] per half-sarcomere (stretch > 0), ``duration`` [ms] of each step, ``T1``
+    and ``T2`` relative to the isometric tension before the step, NaN where not measured.
+    """
+
+    amplitude: np.ndarray
+    duration: np.ndarray
+    T1: np.ndarray
+    T2: np.ndarray
+    source: str
+    comments: tuple[str, ...] = ()
+    lines: tuple[int, ...] = ()
+    columns: dict = field(default_factory=lambda: dict(_STEP_HEADERS))  #: column key -> header as written
+    kind = LENGTH_STEPS  # a class constant, not a field: what UserData.kind says for the other kinds
+
+    def point(self, i: int) -> str:
+        """Where row ``i`` came from, for messages."""
+        return f"{self.source}, line {self.lines[i]}" if self.lines else f"{self.source}, point {i + 1}"
+
+
+def length_steps_from_arrays(amplitude_nm, duration_ms, T1=None, T2=None, source: str = "in-memory data",
+                             comments=()) -> LengthStepData:
+    """Length-steps data given directly: amplitudes [nm], one duration [ms] or one per step, and
+    T1 and/or T2 relative to the isometric tension (None or NaN: not measured)."""
+    amplitude = np.asarray(amplitude_nm, dtype=float)
+    if amplitude.ndim != 1:
+        raise InputError(f"{source}: the amplitudes must be one-dimensional")
+    if T1 is None and T2 is None:
+        raise InputError(f"{source}: give T1, T2 or both")
+    try:
+        duration, t1, t2 = (np.broadcast_to(np.asarray(np.nan if v is None else v, dtype=float), amplitude.shape).copy()
+                            for v in (duration_ms, T1, T2))
+    except ValueError:
+        raise InputError(f"{source}: durations, T1 and T2 must have one entry per amplitude") from None
+    if np.any(np.isinf(np.concatenate([amplitude, duration, t1, t2]))) or np.any(np.isnan(amplitude)):
+        raise InputError(f"{source}: every amplitude and duration must be finite, T1 and T2 finite or NaN")
+    data = LengthStepData(amplitude, duration, t1, t2, source, tuple(comments))
+    _check_steps(data)
+    return data
+
+
+def _check_steps(data: LengthStepData) -> None:
+    """The checks every length-steps data set passes, however it was made (file or arrays)."""
+    if data.amplitude.size < MIN_POINTS:
+        raise InputError(f"{data.source}: {data.amplitude.size} step(s); at least {MIN_POINTS} are needed for a fit")
+    lo, hi = LENGTH_STEP_DURATION_MS
+    for i, (a, d, t1, t2) in enumerate(zip(data.amplitude, data.duration, data.T1, data.T2)):
+        if a == 0 or abs(a) > MAX_STEP_AMPLITUDE_NM:
+            raise InputError(f"{data.point(i)}, column {data.columns['amplitude']!r}: a step of {a:g} nm; allowed are "
+                             f"non-zero steps up to {MAX_STEP_AMPLITUDE_NM:g} nm per half-sarcomere (release < 0)")
+        if not lo <= d <= hi:
+            raise InputError(f"{data.point(i)}, column {data.columns['duration']!r}: {d:g} ms is outside the "
+                             f"allowed step durations [{lo:g}, {hi:g}] ms")
+        if math.isnan(t1) and math.isnan(t2):
+            raise InputError(f"{data.point(i)}: neither T1 nor T2 is given; each step needs at least one")
+
+
 def from_arrays(kind: str, x, y, y_mode: str, source: str = "in-memory data", comments=()) -> UserData:
     """Data given directly in internal units (x in nm, mM, nm/ms or pCa; y as ``y_mode``)."""
+    if kind == LENGTH_STEPS:
+        raise InputError(f"{source}: length-steps data have no single abscissa; use length_steps_from_arrays")
     if kind not in KINDS:
         raise InputError(f"{source}: unknown kind {kind!r}; allowed: {', '.join(KINDS)}")
     x_key, y_key = next(k for k, v in _KINDS.items() if v == kind)
@@ -122,8 +202,10 @@ def from_arrays(kind: str, x, y, y_mode: str, source: str = "in-memory data", co
     return UserData(kind, x, y, name, _X_COLUMNS[x_key][0], y_key, y_mode, source, tuple(comments))
 
 
-def read_user_csv(path: str | Path, kind: str | None = None) -> UserData:
+def read_user_csv(path: str | Path, kind: str | None = None) -> UserData | LengthStepData:
     """Read a measurement file (see the module docstring). ``kind``, if given, must match.
+
+    Returns ``LengthStepData`` for the length-steps kind, ``UserData`` for every other.
 
     Every problem is one InputError line naming the file, the line or column and what is allowed.
     """
@@ -162,6 +244,9 @@ def read_user_csv(path: str | Path, kind: str | None = None) -> UserData:
     for key in set(keys):
         if keys.count(key) > 1:
             raise InputError(f"{where}, line {header_line}: column {key!r} appears twice")
+    if any(k in _STEP_COLUMNS or k in _RATIO_COLUMNS for k in keys):
+        _check_kind(where, LENGTH_STEPS, kind)
+        return _read_length_steps(where, header_line, header, columns, rows[1:], tuple(comments))
     numeric = [i for i, k in enumerate(keys) if k not in _TEXT_COLUMNS]
     x_cols = [i for i in numeric if keys[i] in _X_COLUMNS]
     y_cols = [i for i in numeric if keys[i] in _Y_COLUMNS]
@@ -178,8 +263,7 @@ def read_user_csv(path: str | Path, kind: str | None = None) -> UserData:
         raise InputError(
             f"{where}, line {header_line}: columns {header[xi]!r} and {header[yi]!r} make no known kind ({allowed})"
         )
-    if kind is not None and found != kind:
-        raise InputError(f"{where}: the columns make {found!r} data, but {kind!r} data is needed here")
+    _check_kind(where, found, kind)
 
     x_factor, x_unit = _x_conversion(where, header_line, keys[xi], columns[xi][1])
     y_factor, y_mode = _y_conversion(where, header_line, keys[yi], columns[yi][1])
@@ -200,20 +284,83 @@ def read_user_csv(path: str | Path, kind: str | None = None) -> UserData:
     )
 
 
+def _check_kind(where, found, kind):
+    if kind is not None and found != kind:
+        raise InputError(f"{where}: the columns make {found!r} data, but {kind!r} data is needed here")
+
+
+def _read_length_steps(where, header_line, header, columns, rows, comments) -> LengthStepData:
+    """The length-steps kind: one step per row (see the module docstring)."""
+    index = _length_step_columns(where, header_line, header, [c[0] for c in columns])
+    factor = {k: _factor(where, header_line, k, *_step_unit(where, header_line, k, columns[i][1]))
+              if k in _STEP_COLUMNS else _ratio_conversion(where, header_line, header[i], columns[i][1])
+              for k, i in index.items()}
+    values = {k: [] for k in (*_STEP_COLUMNS, *_RATIO_COLUMNS)}
+    for number, fields in rows:
+        if len(fields) != len(header):
+            raise InputError(f"{where}, line {number}: {len(fields)} fields, the header has {len(header)}")
+        for k in values:
+            text = fields[index[k]] if k in index else ""
+            if text or k in _STEP_COLUMNS:  # an empty T1 or T2 cell (or column) is a value not measured
+                values[k].append(_number(where, number, header[index[k]], text) * factor[k])
+            else:
+                values[k].append(math.nan)
+    data = LengthStepData(*(np.array(values[k]) for k in ("amplitude", "duration", "t1", "t2")), source=where,
+                          comments=comments, lines=tuple(number for number, _ in rows),
+                          columns={**_STEP_HEADERS, **{k: header[i] for k, i in index.items()}})
+    _check_steps(data)
+    return data
+
+
+def _length_step_columns(where, line, header, keys) -> dict[str, int]:
+    """Column index of amplitude, duration and the T1/T2 columns given; refuses any other numeric column."""
+    allowed = "amplitude [nm], duration [ms], T1 [T0], T2 [T0] (T1 and/or T2), provenance, note"
+    for i, key in enumerate(keys):
+        if key not in (*_STEP_COLUMNS, *_RATIO_COLUMNS, *_TEXT_COLUMNS):
+            raise InputError(f"{where}, line {line}: column {header[i]!r} does not belong in length-steps data; "
+                             f"allowed: {allowed}")
+    for key, (_, _, example) in _STEP_COLUMNS.items():
+        if key not in keys:
+            raise InputError(f"{where}, line {line}: length-steps data need a column '{key} [{example}]' "
+                             f"(one value per step); found {', '.join(header)}")
+    if not any(k in keys for k in _RATIO_COLUMNS):
+        raise InputError(f"{where}, line {line}: length-steps data need a column 'T1 [T0]' or 'T2 [T0]' "
+                         f"(or both); found {', '.join(header)}")
+    return {k: keys.index(k) for k in (*_STEP_COLUMNS, *_RATIO_COLUMNS) if k in keys}
+
+
+def _step_unit(where, line, key, unit):
+    """(unit, internal, dimension, example) for ``_factor``; the unit is required."""
+    internal, dimension, example = _STEP_COLUMNS[key]
+    if not unit:
+        raise InputError(f"{where}, line {line}: column {key!r} needs a unit in brackets, e.g. '{key} [{example}]'")
+    return unit, internal, dimension, example
+
+
+def _ratio_conversion(where, line, column, unit):
+    """T1, T2: a fraction of the isometric tension, written [T0], [relative] or [%]."""
+    if unit in _RATIO_UNITS:
+        return 0.01 if unit == "%" else 1.0
+    problem = f"[{unit}] is not allowed" if unit else "needs a unit in brackets"
+    raise InputError(f"{where}, line {line}: column {column!r} {problem}; T1 and T2 are relative to the isometric "
+                     f"tension: write [T0], [relative] or [%]")
+
+
 def _display(key: str) -> str:
-    return "pCa" if key == "pca" else key
+    return {"pca": "pCa", "t1": "T1", "t2": "T2"}.get(key, key)
 
 
 def _parse_header(where, line, index, text):
     match = _HEADER.match(text)
-    allowed = ", ".join(_display(k) for k in (*_X_COLUMNS, *_Y_COLUMNS, *_TEXT_COLUMNS))
+    known = (*_X_COLUMNS, *_Y_COLUMNS, *_STEP_COLUMNS, *_RATIO_COLUMNS, *_TEXT_COLUMNS)
+    allowed = ", ".join(_display(k) for k in known)
     if not match:
         raise InputError(
             f"{where}, line {line}, column {index + 1}: cannot read header {text!r}; "
             f"write 'name [unit]' with name one of {allowed}"
         )
     name, unit = match.group(1).lower(), match.group(2)
-    if name not in _X_COLUMNS and name not in _Y_COLUMNS and name not in _TEXT_COLUMNS:
+    if name not in known:
         raise InputError(f"{where}, line {line}: unknown column {match.group(1)!r}; allowed: {allowed}")
     return name, (unit.strip() if unit is not None else None)
 
@@ -263,7 +410,8 @@ def _factor(where, line, key, unit, internal, dimension, example, allowed=None):
 
 def _dimension_name(dimension: str) -> str:
     return {
-        "[length]": "length", "[substance] / [length] ** 3": "concentration", "[length] / [time]": "velocity",
+        "[length]": "length", "[time]": "time", "[substance] / [length] ** 3": "concentration",
+        "[length] / [time]": "velocity",
         "[mass] * [length] / [time] ** 2": "force", "[mass] * [length] ** 2 / [time] ** 3": "power",
     }.get(dimension, dimension)
 

@@ -88,13 +88,15 @@ SPECS: tuple[Parameter, ...] = (
     P("A86", "0.47 1/nm", "1/nm", "Eq. 5.9, Sec. 5.2 (theta_dot in rad/s in the exponent)", (0, 1e3), "phi: decay of the negative-extension term"),
     P("A87", "1e12 s^2/m^2", "ms^2/nm^2", "Eq. 5.9, Sec. 5.2 (printed 1e-12, which makes the term vanish)", (0, 1e9), "phi: velocity gate, shortening", "1e-12 s^2/m^2"),
     # A92, A94, A95_low: re-identified against the length-step facts (fitting/dynamic.py,
-    # docs/thesis-decoding.md section 11); the printed readings are kept in `printed`.
-    P("A92", "-1.089e4 ms^2", "ms^2", "Eq. 5.10, Sec. 5.2 (re-identified)", (-1e9, 1e9), "phi: rapid-phase term, lengthening", "3e-3 s^2"),
+    # docs/thesis-decoding.md section 11); the printed readings are kept in `printed`. A94 >= 0:
+    # with A94 < 0, D = 1 - phi theta' falls below 1 during a stretch, x_bar outruns the filaments,
+    # and after a 1.5 nm stretch in 0.01 ms it passes the top of the steady curve and never returns.
+    P("A92", "-1.229e4 ms^2", "ms^2", "Eq. 5.10, Sec. 5.2 (re-identified)", (-1e9, 1e9), "phi: rapid-phase term, lengthening", "3e-3 s^2"),
     P("A93", "1e16 s^2/m^2", "ms^2/nm^2", "Eq. 5.10, Sec. 5.2", (0, 1e9), "phi: velocity gate, lengthening"),
-    P("A94", "168.1 ms^2", "ms^2", "Eq. 5.10, Sec. 5.2 (re-identified)", (-1e6, 1e6), "phi: velocity term, lengthening", "2.704e-5 s^2"),
+    P("A94", "0 ms^2", "ms^2", "Eq. 5.10, Sec. 5.2 (re-identified: at its bound)", (0, 1e6), "phi: velocity term, lengthening (>= 0: below 0 x_bar outruns a fast stretch)", "2.704e-5 s^2"),
     P("A95_high", "600 nm*s", "nm*ms", "Eq. 5.10, Sec. 5.2 (x_bar > 9 nm; provisional reading)", (-1e9, 1e9), "phi: recovery term, lengthening", "600 nm"),
     P("A96_high", "47 rad/s", "rad/ms", "Eq. 5.10, Sec. 5.2 (x_bar > 9 nm)", (1e-9, 1e3), "phi: recovery offset, lengthening", "47 s^-2"),
-    P("A95_low", "2.521e5 nm*ms", "nm*ms", "Eq. 5.10, Sec. 5.2 (x_bar_0 < x_bar < 9 nm; re-identified)", (-1e9, 1e9), "phi: recovery term, lengthening", "350 nm (read 350 nm*s)"),
+    P("A95_low", "1.610e6 nm*ms", "nm*ms", "Eq. 5.10, Sec. 5.2 (x_bar_0 < x_bar < 9 nm; re-identified)", (-1e9, 1e9), "phi: recovery term, lengthening", "350 nm (read 350 nm*s)"),
     P("A96_low", "300 rad/s", "rad/ms", "Eq. 5.10, Sec. 5.2 (x_bar_0 < x_bar < 9 nm)", (1e-9, 1e3), "phi: recovery offset, lengthening", "300 s^-2"),
     P("phi_split", "9 nm", "nm", "Sec. 5.2", (0, 20), "x_bar at which A95, A96 switch"),
     # --- chapter 5: temperature, Sec. 5.3.3 ---

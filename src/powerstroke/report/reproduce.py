@@ -23,8 +23,8 @@ from .html import fit_section, status, write_report
 
 REPORT = "report.html"
 RECORDS = ("thesis-decoding.md", "fitting.md")  #: copied beside the report (symlinks into docs/)
-#: too slow for the report's time budget (about 30 s): recorded in the decoding record instead
-NOT_RERUN = {"length-steps": "not rerun here (about 30 s of simulations): run `powerstroke fit length-steps`; "
+#: too slow for the report's time budget (about 12 s): recorded in the decoding record instead
+NOT_RERUN = {"length-steps": "not rerun here (about 12 s of simulations): run `powerstroke fit length-steps`; "
              "the result is recorded in thesis-decoding.md section 11"}
 
 

@@ -39,8 +39,11 @@ from ..model.transient import derivatives
 
 # --- segment specification ---------------------------------------------------------------
 T_START, T_END, KIND, VELOCITY, AMPLITUDE, DURATION, LOAD_START, LOAD_END, LOAD_RAMP, MASS, VISCOSITY, FLOOR, \
-    RUNAWAY, STEP_INDEX = range(14)
-SPEC_SIZE = 14
+    RUNAWAY, STEP_INDEX, GRID_DT = range(15)
+SPEC_SIZE = 15
+#: GRID_DT > 0: samples on the fixed grid T_START + k GRID_DT (and at events and the segment's end)
+#: instead of at the solver's steps, so that a sampled extreme (T1) does not move with the step
+#: sequence when a parameter changes by a rounding error (a fit differentiates it)
 KIND_VELOCITY, KIND_QUINTIC, KIND_LOAD = 0.0, 1.0, 2.0  #: constant velocity, quintic step, load clamp
 
 # --- the samples: one column per sample, one row per quantity (internal units) -------------------
@@ -610,13 +613,22 @@ def integrate(spec, y0, c, rtol, atol, sample_dt, slack0, pinned0, max_steps, me
                 f1[j] = K[6, j]
 
         # Samples inside the step, on the dense output, with the events checked at each.
-        n_sub = max(1, int(math.ceil(h / sample_dt - 1e-9)))
+        grid = spec[GRID_DT]
+        record_end = True
+        if grid > 0.0:
+            k_first = math.floor((t - spec[T_START]) / grid + 1e-9) + 1  # first grid point after t
+            inside = max(0, math.ceil((t + h - spec[T_START]) / grid - 1e-9) - k_first)  # grid points in (t, t+h)
+            n_sub = inside + 1
+            record_end = last or abs(spec[T_START] + (k_first + inside) * grid - (t + h)) < 1e-9 * grid
+        else:
+            k_first = 0
+            n_sub = max(1, int(math.ceil(h / sample_dt - 1e-9)))
         which = -1
         s_lo = 0.0
         s_hi = 1.0
         for i in range(1, n_sub + 1):
             if i < n_sub:
-                s = i / n_sub
+                s = (spec[T_START] + (k_first + i - 1) * grid - t) / h if grid > 0.0 else i / n_sub
                 if ros:
                     _ros_dense(y, y_new, Dd, s, ys)
                 else:
@@ -633,10 +645,11 @@ def integrate(spec, y0, c, rtol, atol, sample_dt, slack0, pinned0, max_steps, me
             if which >= 0:
                 s_hi = s
                 break
-            if n >= B.shape[1]:
-                B = _grow(B)
-            _record(B, n, t + s * h if i < n_sub else (t_b if last else t + h), ys, auxs, slack, spec, c)
-            n += 1
+            if i < n_sub or record_end:
+                if n >= B.shape[1]:
+                    B = _grow(B)
+                _record(B, n, t + s * h if i < n_sub else (t_b if last else t + h), ys, auxs, slack, spec, c)
+                n += 1
             s_lo = s
             g_prev = g
 

@@ -17,6 +17,7 @@ from .segments import Segment, build_segments
 from .system import MASSLESS, N_S, SLACK, V_A, X_BAR, Mode, rhs, sliding_velocity
 
 RTOL, ATOL = 1e-8, 1e-10
+STEP_SAMPLES = 200  #: samples on a fixed grid over a length step's ramp (compiled.GRID_DT)
 RUNAWAY_SPEED = 50.0  #: [nm/ms] stretch faster than this in a load clamp: the fibre is lost (no passive element)
 MAX_STEPS = 2_000_000  #: per segment in the compiled engine; a segment that needs more is stuck, not slow
 _COMPILED_METHOD = cc.AUTO  #: tests set compiled.DP or compiled.ROSENBROCK to check each method alone
@@ -130,6 +131,7 @@ def _spec(seg: Segment, floor: float) -> np.ndarray:
     elif seg.quintic is not None:
         spec[cc.KIND] = cc.KIND_QUINTIC
         spec[cc.AMPLITUDE], spec[cc.DURATION] = seg.quintic
+        spec[cc.GRID_DT] = seg.quintic[1] / STEP_SAMPLES  # T1 is read from these samples
     else:
         spec[cc.KIND] = cc.KIND_VELOCITY
         spec[cc.VELOCITY] = seg.velocity

@@ -12,7 +12,8 @@ import numpy as np
 
 from ..analysis.transients import X_BAR_RETURN_NM, oscillation, rise_time
 from ..data import fhs_feature
-from ..experiments import HOLD_BEFORE_MS, floor_intercept, isovelocity, length_step, load_clamp, tetanus
+from ..experiments import (HOLD_BEFORE_MS, LINEAR_STEPS_NM, floor_intercept, isovelocity, length_step, load_clamp, t1_chord_ratio,
+                           tetanus)
 from ..model.steady import steady_state
 from ..parameters import ParameterSet
 from .checks import Check, on_figure
@@ -60,6 +61,10 @@ def _N_s_settle_time(p):
     _, r = length_step(-3.0, 0.2, recovery_ms=600.0, params=p)
     outside = np.nonzero(np.abs(r.N_s / r.N_s[0] - 1) > 0.02)[0]
     return float(r.t[outside[-1]] - (HOLD_BEFORE_MS + 0.2))
+
+
+def _unreturned_fast_steps(p):
+    return float(sum(not length_step(a, 0.01, params=p)[0]["returned"] for a in FAST_LADDER_NM))
 
 
 def _tetanus_rise(p):
@@ -124,6 +129,8 @@ T1_ZERO_02, T1_TOL_02, _ = fhs_feature("t1_zero_release", 0.2)
 T1_ZERO_01, T1_TOL_01, _ = fhs_feature("t1_zero_release", 0.1)
 T2_ZERO_RELEASE = fhs_feature("t2_zero_release", 0.2)[0]
 PHASE2 = (fhs_feature("phase2_min")[0], fhs_feature("phase2_max")[0])
+T1_LINEAR = fhs_feature("t1_chord_ratio", 0.2)[:2]  #: (1, tolerance)
+FAST_LADDER_NM = tuple(float(a) for a in np.arange(-5.0, 3.01, 0.25) if a != 0.0)  #: Fig. 5.6: "3 nm to -5 nm"
 FHS_DATA = "data/ford1977_features.csv"
 T2_ZERO = ("T2 after a 13.5 nm release is 0.25 T0; no phi and no floor reading reaches 0.1 with T2 taken "
            "0.15 nm from x_bar_0: even with every bridge detached, F re-attaches 0.11 N_s0 while x_bar climbs back from 0, as in activation from rest "
@@ -156,6 +163,10 @@ DYNAMIC_CHECKS: tuple[Check, ...] = (
               FHS, "T2 stays near T0 for small steps; the issue allows 0.85-1.2"),
         Check("max T2 for |step| <= 2 nm, 0.2 ms [T0] <=", 1.2, _extreme("max", "T2", SMALL_STEPS_NM), 0, "max",
               FHS, "T2 stays near T0 for small steps; the issue allows 0.85-1.2"),
+        *(Check(f"T1 chord slope, +{a:g} nm over -{a:g} nm steps, 0.2 ms", T1_LINEAR[0],
+                (lambda p, a=a: t1_chord_ratio(a, 0.2, p)), T1_LINEAR[1], "abs", FHS_DATA,
+                "'T1 nearly linear for small steps'; 25% is powerstroke's reading of 'nearly'")
+          for a in LINEAR_STEPS_NM),
         Check(f"T2 after a {T2_ZERO_RELEASE:g} nm release, 0.2 ms [T0] <", 0.1, _step(-T2_ZERO_RELEASE), 0, "max",
               FHS_DATA,
               "T2 falls to about zero near one working stroke", known_failure=T2_ZERO),
@@ -179,6 +190,11 @@ DYNAMIC_CHECKS: tuple[Check, ...] = (
               "T1 is flatter for slower steps"),
         Check("max over |step| <= 2 nm of |dT2| - |dT1|, 1 vs 0.2 ms [T0] <", 0.0, _T2_versus_T1_change, 0, "max",
               FHS, "T2 is nearly independent of step speed; T1 is not"),
+    ),
+    # --- Fig. 5.6: 0.01 ms steps ---
+    *on_figure("5.6",
+        Check("0.01 ms steps of Fig. 5.6 after which x_bar does not return <=", 0.0, _unreturned_fast_steps, 0, "max",
+              "thesis Fig. 5.6", "the thesis plots T2 for every step from +3 to -5 nm, so x_bar came back after each"),
     ),
     # --- Fig. 5.9: 4.5 ms load ramps ---
     *on_figure("5.9",
