@@ -1,62 +1,62 @@
 """How length-step results depend on the D_MIN regularisation (docs/thesis-decoding.md section 13).
 
-Run from the repository root: ``python docs/investigations/d_min_sensitivity.py`` (a few
-minutes: small D_MIN makes the recovery after a stretch stiff for LSODA). Eq. 5.6 is solved as
-x_bar_dot (1 - phi theta') = v_a - v*(x_bar), and powerstroke bounds D = 1 - phi theta' below by
-``model.transient.D_MIN`` (0.05). The compiled engine freezes D_MIN when it compiles, so this
-script integrates the plain-Python right-hand side with LSODA and sets D_MIN before each run.
-The 0.2 ms steps here never reach the floor, so no slack handling is needed.
+Run from the repository root: ``python docs/investigations/d_min_sensitivity.py`` (about two
+minutes, most of it compiling). Eq. 5.6 is solved as x_bar_dot (1 - phi theta') = v_a - v*(x_bar),
+and powerstroke bounds D = 1 - phi theta' below by ``model.transient.D_MIN`` (0.05). numba
+freezes D_MIN when it compiles, so for each value the script copies the package to a temporary
+folder, changes D_MIN there, and runs the steps in a fresh process with its own numba cache.
 """
 
 from __future__ import annotations
 
-import numpy as np
-from scipy.integrate import solve_ivp
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
 
-import powerstroke.model.transient as transient
-from powerstroke._jit import python_function
-from powerstroke.analysis.transients import t1_t2
-from powerstroke.parameters import THESIS, THESIS_PRINTED
-from powerstroke.protocols.profiles import quintic_velocity
-from powerstroke.simulation.run import initial_state
+import powerstroke
 
-SETS = {
-    "adopted": THESIS,
-    "previous (A92 -1.089e4, A94 168.1, A95_low 2.521e5)": THESIS.replace(A92=-1.089e4, A94=168.1, A95_low=2.521e5),
-    "printed": THESIS_PRINTED,
+D_MINS = (0.1, 0.05, 0.02)
+STEPS_NM = (1.0, 2.0, -2.0)
+SETS = {  # name: (A92, A94, A95_low) in ms^2, ms^2, nm*ms
+    "adopted": None,
+    "previous": (-1.089e4, 168.1, 2.521e5),
+    "printed": (3000.0, 27.04, 3.5e5),
 }
+CHILD = """
+import json, sys
+from powerstroke.experiments import length_step
+from powerstroke.parameters import THESIS
+out = {}
+for name, values in json.loads(sys.argv[1]).items():
+    p = THESIS if values is None else THESIS.replace(A92=values[0], A94=values[1], A95_low=values[2])
+    out[name] = {a: length_step(a, 0.2, params=p)[0] for a in json.loads(sys.argv[2])}
+print(json.dumps(out))
+"""
 
 
-def step(p, amplitude_nm: float, duration_ms: float = 0.2, recovery_ms: float = 40.0) -> dict:
-    """T1, T2, phase 2 of one length step from the isometric state (no floor: small steps only)."""
-    derivatives = python_function(transient.derivatives)  # reads transient.D_MIN at every call
-    c = transient.build_constants(p, 4.5, p.atp_ref, 2.1, None)
-
-    def f(t, y):
-        r = derivatives(max(y[1], 0.0), y[0], quintic_velocity(t, amplitude_nm, duration_ms), c)
-        return [r.N_dot, r.x_dot]
-
-    y0 = initial_state(c)[:2]
-    ramp = solve_ivp(f, (0, duration_ms), y0, method="LSODA", rtol=1e-8, atol=1e-10, max_step=duration_ms / 100)
-    hold = solve_ivp(f, (duration_ms, duration_ms + recovery_ms), ramp.y[:, -1], method="LSODA", rtol=1e-8,
-                     atol=1e-10, max_step=0.02)
-    t = np.r_[ramp.t, hold.t[1:]]
-    N = np.r_[ramp.y[0], hold.y[0][1:]]
-    x = np.r_[ramp.y[1], hold.y[1][1:]]
-    v = np.array([quintic_velocity(ti, amplitude_nm, duration_ms) for ti in t])
-    tension = (c.k * N * x + c.A46 * v) / (c.k * y0[0] * y0[1])
-    return t1_t2(t, tension, x, 0.0, duration_ms, c.x_0, amplitude_nm)
+def run_with(d_min: float, root: Path) -> dict:
+    package = root / f"d{d_min:g}" / "powerstroke"
+    shutil.copytree(Path(powerstroke.__file__).parent, package, ignore=shutil.ignore_patterns("__pycache__"))
+    source = package / "model" / "transient.py"
+    text, n = re.subn(r"^D_MIN = [0-9.e-]+", f"D_MIN = {d_min!r}", source.read_text(), flags=re.M)
+    assert n == 1, "D_MIN not found in model/transient.py"
+    source.write_text(text)
+    env = dict(os.environ, PYTHONPATH=str(package.parent), NUMBA_CACHE_DIR=str(package.parent / "numba"))
+    done = subprocess.run([sys.executable, "-c", CHILD, json.dumps(SETS), json.dumps(STEPS_NM)], env=env,
+                          capture_output=True, text=True, check=True, cwd=root)
+    return json.loads(done.stdout)
 
 
 if __name__ == "__main__":
-    default = transient.D_MIN
     print("D_MIN  set: phase 2 after +1, +2, -2 nm [ms]; T1, T2 after +2 nm [T0]")
-    try:
-        for d_min in (0.1, 0.05, 0.02):
-            transient.D_MIN = d_min
-            for name, p in SETS.items():
-                up1, up2, down2 = step(p, 1.0), step(p, 2.0), step(p, -2.0)
-                print(f"{d_min:5.2f}  {name}: {up1['phase2_duration']:.2f}, {up2['phase2_duration']:.2f}, "
+    with tempfile.TemporaryDirectory() as tmp:
+        for d_min in D_MINS:
+            for name, steps in run_with(d_min, Path(tmp)).items():
+                up1, up2, down2 = (steps[str(a)] for a in STEPS_NM)
+                print(f"{d_min:5.2f}  {name:8s}: {up1['phase2_duration']:.2f}, {up2['phase2_duration']:.2f}, "
                       f"{down2['phase2_duration']:.2f} ms; T1 {up2['T1']:.3f}, T2 {up2['T2']:.3f}", flush=True)
-    finally:
-        transient.D_MIN = default

@@ -136,6 +136,8 @@ T2_ZERO = ("T2 after a 13.5 nm release is 0.25 T0; no phi and no floor reading r
            "0.15 nm from x_bar_0: even with every bridge detached, F re-attaches 0.11 N_s0 while x_bar climbs back from 0, as in activation from rest "
            "(docs/thesis-decoding.md section 12)")
 
+STRETCH_RECOVERY = ("2-5 ms; set by the bound on D as much as by phi: 6.6 ms with D_MIN = 0.1, 2.1 ms with 0.02 "
+                    "(decoding record section 13)")
 CLIMB = ("x_bar takes 5.1 ms, not about 3: at v_a = 0, D = 1 and x_bar climbs at -v*(x_bar), set by chapter 4's "
          "V_m; only a sign change of A85 could speed it (docs/thesis-decoding.md section 12)")
 
@@ -178,9 +180,9 @@ DYNAMIC_CHECKS: tuple[Check, ...] = (
         Check("phase 2 after 2-4 nm releases [ms] <=", PHASE2[1], _extreme("max", "phase2_duration", RELEASES_NM), 0,
               "max", FHS_DATA, "2-5 ms"),
         Check("phase 2 after a 2 nm stretch [ms] >=", PHASE2[0], _step(2.0, key="phase2_duration"), 0, "min", FHS_DATA,
-              "2-5 ms"),
+              STRETCH_RECOVERY),
         Check("phase 2 after a 2 nm stretch [ms] <=", PHASE2[1], _step(2.0, key="phase2_duration"), 0, "max", FHS_DATA,
-              "2-5 ms; with the printed A92, A94, A95_low it is 7.2 ms (re-identified, decoding record section 11)"),
+              STRETCH_RECOVERY + "; with the printed A92, A94, A95_low it is 7.2 ms (decoding record section 11)"),
     ),
     # --- Fig. 5.3: 1 ms and 0.1 ms steps ---
     *on_figure("5.3",
