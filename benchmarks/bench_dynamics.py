@@ -24,6 +24,7 @@ import time
 import numpy as np
 
 from powerstroke.analysis.transients import t1_t2
+from powerstroke.errors import NumericalError
 from powerstroke.protocols.loader import HALF_SARCOMERE_NM
 from powerstroke.protocols.schema import Activate, Hold, LengthStep, LoadClamp, Protocol
 from powerstroke.simulation import simulate
@@ -69,8 +70,25 @@ CASES = {
     "load step 0.4 T0, 50 mm": (lambda engine: simulate(load_clamp(0.4, 400.0, 50.0), engine=engine), REPEAT),
     "4.5 ms ramp 0.2 T0, 10 mm": (lambda engine: simulate(load_clamp(0.2, 300.0, 10.0, ramp=4.5, mass=0.05),
                                                           engine=engine), REPEAT),
-    "15 clamps of Figs 5.7-5.10": (lambda engine: [simulate(p, engine=engine) for p in FIGURE_CLAMPS], 1),
+    "15 clamps of Figs 5.7-5.10": (lambda engine: [_clamp_or_none(p, engine) for p in FIGURE_CLAMPS], 1),
 }
+LSODA_FAILED: set[int] = set()  #: clamps LSODA cannot integrate (timed on neither side)
+
+
+def _clamp_or_none(protocol, engine):
+    """One of the figures' clamps; LSODA fails on some (it stalls on the D bound's kink, decoding
+    record section 13): those are left out on both sides, and said so."""
+    i = FIGURE_CLAMPS.index(protocol)
+    if i in LSODA_FAILED:
+        return None
+    try:
+        return simulate(protocol, engine=engine)
+    except NumericalError as err:
+        if engine != "lsoda":
+            raise
+        LSODA_FAILED.add(i)
+        print(f"  LSODA failed on clamp {i + 1} ({protocol.steps[-1]}): {err}; left out of both timings")
+        return None
 
 
 def main(quick=False):
@@ -80,7 +98,10 @@ def main(quick=False):
         if quick:
             print(f"{name:<28} {ours * 1e3:14.2f}")
             continue
+        failed = len(LSODA_FAILED)
         base = best_of(lambda: fn("lsoda"), repeat)
+        if len(LSODA_FAILED) > failed:  # the compiled side included runs the baseline could not do: retime it
+            ours = best_of(lambda: fn("compiled"))
         print(f"{name:<28} {ours * 1e3:14.2f} {base * 1e3:11.1f} {base / ours:9.1f}")
 
 

@@ -13,10 +13,10 @@ from powerstroke import THESIS, InputError
 from powerstroke.cli import main
 from powerstroke.experiments import length_step
 from powerstroke.fitting import from_arrays, read_user_csv
-from powerstroke.fitting.dynamic import LENGTHENING, fit_length_steps
+from powerstroke.fitting.dynamic import CURVE_DEFAULT, fit_length_steps
 from powerstroke.fitting.userdata import length_steps_from_arrays
 
-EXAMPLE = Path(__file__).parents[1] / "examples" / "fit-length-steps.csv"
+EXAMPLE = Path(__file__).parents[1] / "examples" / "data" / "synthetic_length_steps.csv"
 #: the base of these tests: the lengthening constants pinned (a set the defaults once held), so
 #: that the tests do not move when the defaults are re-identified; every other constant is THESIS's
 BASE = THESIS.replace(A92=-10890.0, A94=168.1, A95_low=2.521e5)
@@ -110,7 +110,7 @@ def test_cli_fits_the_example_file(tmp_path, capsys):
     summary = json.loads((out / "fit_length-steps.json").read_text())
     assert summary["data"] == str(EXAMPLE) and summary["converged"]
     assert summary["parameters"][0]["start"] == pytest.approx(EXAMPLE_BASE.A94, rel=1e-12)
-    # only the file's rounding to 4 decimals moves the estimate: measured +0.07 % (2.3 SE), bounded
+    # only the file's rounding to 4 decimals moves the estimate: measured +0.03 % (1.1 SE), bounded
     # here by 0.3 %
     assert summary["parameters"][0]["estimate"] == pytest.approx(EXAMPLE_SET.A94, rel=3e-3)
     assert len(summary["residuals"]["x"]) == 18  # 9 steps, T1 and T2 each
@@ -121,8 +121,8 @@ def test_cli_fits_the_example_file(tmp_path, capsys):
 def test_cli_fits_the_lengthening_constants_by_default(capsys):
     assert main(["fit", "length-steps", "--data", str(EXAMPLE), *_set_options(EXAMPLE_BASE)]) == 0
     rows = {line.split()[0]: line.split() for line in capsys.readouterr().out.splitlines() if line[:1] == "A"}
-    assert tuple(rows) == LENGTHENING
-    # from the adopted constants both come back: A94 (measured +0.07 %) and A95_low (+0.2 %, the
+    assert tuple(rows) == CURVE_DEFAULT
+    # from the adopted constants both come back: A94 (measured +0.03 %) and A95_low (-0.3 %, the
     # file's rounding on a weaker sensitivity); 1% and 2% leave margin
     assert float(rows["A94"][2]) == pytest.approx(EXAMPLE_SET.A94, rel=1e-2)
     assert float(rows["A95_low"][2]) == pytest.approx(EXAMPLE_SET.A95_low, rel=2e-2)

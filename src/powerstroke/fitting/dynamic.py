@@ -28,6 +28,8 @@ from .userdata import LENGTH_STEPS, LengthStepData
 
 SHORTENING = ("A83", "A84")  #: Eq. 5.9
 LENGTHENING = ("A92", "A94", "A95_low")  #: Eq. 5.10 (A94 >= 0 by its bounds; see parameters/thesis.py)
+#: fitted by default to a T1/T2 curve: A92 moves T1 and T2 too little to be fixed by one (docs/fitting.md)
+CURVE_DEFAULT = ("A94", "A95_low")
 #: relative finite-difference step: simulated features are smooth only down to the solver tolerance (1e-8)
 DIFF_STEP = 1e-3
 PHASE2_STEPS_NM = (-4.0, -3.0, -2.0, 1.0, 2.0)  #: 'small steps' of FHS 1977: phase 2 lasts 2-5 ms
@@ -85,7 +87,7 @@ def printed_start(names=LENGTHENING) -> dict[str, float]:
     return {n: THESIS_PRINTED.values()[n] for n in names}
 
 
-def fit_step_curve(data: LengthStepData, params: ParameterSet = THESIS, names=LENGTHENING, start=None,
+def fit_step_curve(data: LengthStepData, params: ParameterSet = THESIS, names=CURVE_DEFAULT, start=None,
                    **kw) -> FitResult:
     """Fit the phi constants ``names`` so that the model's T1 and T2 match a user's T1/T2 curve.
 
@@ -123,11 +125,12 @@ def _model_value(amplitude: float, duration: float, which: str, p: ParameterSet)
 
 def fit_length_steps(data=None, *, params: ParameterSet = THESIS, names=None, start=None, bounds=None,
                      **options) -> FitResult:
-    """The ``length-steps`` group of ``powerstroke fit``: phi's lengthening constants by default,
-    against the Ford-Huxley-Simmons features or, given ``data``, a user's T1/T2 curve."""
+    """The ``length-steps`` group of ``powerstroke fit``: phi's lengthening constants against the
+    Ford-Huxley-Simmons features (LENGTHENING by default) or, given ``data``, a user's T1/T2
+    curve (CURVE_DEFAULT by default)."""
     if data is None:
         return fit_phi(params, names or LENGTHENING, start=start, bounds=bounds, **options)
     if getattr(data, "kind", None) != LENGTH_STEPS:
         raise InputError(f"{getattr(data, 'source', 'data')}: group 'length-steps' fits length-steps data "
                          f"(amplitude, duration, T1 and/or T2), not {getattr(data, 'kind', type(data).__name__)}")
-    return fit_step_curve(data, params, names or LENGTHENING, start=start, bounds=bounds, **options)
+    return fit_step_curve(data, params, names or CURVE_DEFAULT, start=start, bounds=bounds, **options)
