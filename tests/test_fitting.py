@@ -26,6 +26,8 @@ from powerstroke.model.rates import reference_rates
 from powerstroke.model.steady import steady_state
 from powerstroke.parameters import load_parameter_file
 
+from helpers import one_line_input_error
+
 RECOVERY = 0.01  # the bound: a zero-residual fit must return the generating value within 1 %
 
 # Two starting patterns per group: every parameter moved by 20-30 %, in both directions.
@@ -129,7 +131,7 @@ def test_energy_recovers_generating_parameters(factors):
 
 
 def test_energy_start_the_model_refuses_is_an_input_error():
-    _one_line_input_error(lambda: fit_energy(start={"c_r0": 0.5}), "cannot be evaluated at the start", "T_b + T_m1")
+    one_line_input_error(lambda: fit_energy(start={"c_r0": 0.5}), "cannot be evaluated at the start", "T_b + T_m1")
 
 
 def test_energy_residual_depends_on_all_seven_constants():
@@ -169,7 +171,7 @@ def test_rates_recover_generating_coefficients(factors):
 
 
 def test_rates_start_with_a_pole_inside_the_data_is_refused():
-    _one_line_input_error(lambda: fit_rates(start={"A15": THESIS.A15 * 0.8}), "pole of Eq. 4.44", "inside the fitted")
+    one_line_input_error(lambda: fit_rates(start={"A15": THESIS.A15 * 0.8}), "pole of Eq. 4.44", "inside the fitted")
 
 
 def test_rates_G_below_A66_is_the_cycle_exactly():
@@ -205,34 +207,24 @@ def test_standard_errors_match_linear_regression():
     assert result.correlation[0, 1] == pytest.approx(cov[0, 1] / np.sqrt(cov[0, 0] * cov[1, 1]), rel=1e-4)
 
 
-def _one_line_input_error(call, *fragments):
-    with pytest.raises(InputError) as err:
-        call()
-    message = str(err.value)
-    assert "\n" not in message, message
-    for fragment in fragments:
-        assert fragment in message, message
-    return message
-
-
 def test_unknown_parameter_is_refused_with_a_suggestion():
-    _one_line_input_error(lambda: fit_force_length(names=("A02_shrt",)), "unknown parameter 'A02_shrt'", "A02_short")
+    one_line_input_error(lambda: fit_force_length(names=("A02_shrt",)), "unknown parameter 'A02_shrt'", "A02_short")
 
 
 def test_bounds_that_exclude_the_start_are_refused():
     x = np.linspace(0, 1, 5)
-    _one_line_input_error(
+    one_line_input_error(
         lambda: fit_model(_line(x), 2 * x + 5, THESIS, ("A21", "A22"), bounds={"A21": (5.0, 10.0)}),
         "A21", "start 4", "outside the bounds [5, 10]",
     )
-    _one_line_input_error(
+    one_line_input_error(
         lambda: fit_model(_line(x), 2 * x + 5, THESIS, ("A21",), bounds={"A21": (0.0, 30.0)}),
         "leave the parameter's own bounds",
     )
 
 
 def test_start_outside_the_spec_bounds_is_refused():
-    _one_line_input_error(lambda: fit_force_pca(from_arrays("force-pca", [5, 6, 7], [1, 0.5, 0], "relative"),
+    one_line_input_error(lambda: fit_force_pca(from_arrays("force-pca", [5, 6, 7], [1, 0.5, 0], "relative"),
                                                 start={"A22": 12.0}), "A22", "outside the bounds [3, 10]")
 
 
@@ -313,15 +305,15 @@ def test_user_csv_units_are_converted_at_the_edge(tmp_path):
 )
 def test_malformed_user_csv_is_refused_in_one_line(tmp_path, text, fragments):
     path = _write(tmp_path, text)
-    message = _one_line_input_error(lambda: read_user_csv(path), *fragments)
+    message = one_line_input_error(lambda: read_user_csv(path), *fragments)
     assert str(path) in message
 
 
 def test_user_csv_of_the_wrong_kind_or_unknown_kind_is_refused(tmp_path):
     path = _write(tmp_path, "atp [mM], tension [relative]\n0.04,1\n1,0.75\n5,0.64\n")
-    _one_line_input_error(lambda: read_user_csv(path, kind="force-length"), "'force-atp' data", "'force-length'")
-    _one_line_input_error(lambda: read_user_csv(path, kind="stiffness"), "unknown kind 'stiffness'", "force-length")
-    _one_line_input_error(lambda: read_user_csv(tmp_path / "missing.csv"), "no such data file")
+    one_line_input_error(lambda: read_user_csv(path, kind="force-length"), "'force-atp' data", "'force-length'")
+    one_line_input_error(lambda: read_user_csv(path, kind="stiffness"), "unknown kind 'stiffness'", "force-length")
+    one_line_input_error(lambda: read_user_csv(tmp_path / "missing.csv"), "no such data file")
 
 
 @settings(max_examples=60, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.function_scoped_fixture])
@@ -338,7 +330,7 @@ def test_any_header_is_read_or_refused_in_one_line(tmp_path, header):
 
 def test_user_data_outside_the_model_range_is_refused():
     data = from_arrays("force-length", [300.0, 2100.0, 3000.0], [0, 1, 0.5], "relative", "mine.csv")
-    _one_line_input_error(lambda: fit_force_length(data), "mine.csv, point 1", "outside the model's range")
+    one_line_input_error(lambda: fit_force_length(data), "mine.csv, point 1", "outside the model's range")
 
 
 # --------------------------------------------------------------------------------------------

@@ -9,12 +9,14 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from powerstroke import THESIS, InputError
+from powerstroke import THESIS
 from powerstroke.cli import main
 from powerstroke.experiments import length_step
 from powerstroke.fitting import from_arrays, read_user_csv
 from powerstroke.fitting.dynamic import CURVE_DEFAULT, fit_length_steps
 from powerstroke.fitting.userdata import length_steps_from_arrays
+
+from helpers import one_line_input_error
 
 EXAMPLE = Path(__file__).parents[1] / "examples" / "data" / "synthetic_length_steps.csv"
 #: the base of these tests: the lengthening constants pinned (a set the defaults once held), so
@@ -30,16 +32,6 @@ DURATION_MS = 0.2
 #: zero-residual data: the limit is the solver's smoothness (1e-8 T0) over T1's sensitivity to
 #: ln A94 (~0.02 T0), ~1e-6 relative; 1e-4 leaves margin for other platforms' arithmetic
 RECOVERY = 1e-4
-
-
-def _one_line_input_error(call, *fragments):
-    with pytest.raises(InputError) as err:
-        call()
-    message = str(err.value)
-    assert "\n" not in message, message
-    for fragment in fragments:
-        assert fragment in message, message
-    return message
 
 
 def _set_options(p, names=PHI):
@@ -86,7 +78,7 @@ def test_empty_cells_are_left_out_and_units_converted(tmp_path):
 
 def test_the_group_refuses_data_of_another_kind():
     curve = from_arrays("force-length", [1800.0, 2100.0, 2600.0], [0.9, 1.0, 0.8], "relative", "fl.csv")
-    _one_line_input_error(lambda: fit_length_steps(curve), "fl.csv", "'length-steps'", "not force-length")
+    one_line_input_error(lambda: fit_length_steps(curve), "fl.csv", "'length-steps'", "not force-length")
 
 
 # --------------------------------------------------------------------------------------------
@@ -163,7 +155,7 @@ HEADER = "amplitude [nm], duration [ms], T1 [T0], T2 [T0]\n"
 )
 def test_bad_length_steps_files_are_refused_in_one_line(tmp_path, text, fragments):
     path = _write(tmp_path, text)
-    message = _one_line_input_error(lambda: read_user_csv(path, kind="length-steps"), str(path), *fragments)
+    message = one_line_input_error(lambda: read_user_csv(path, kind="length-steps"), str(path), *fragments)
     assert message.startswith(str(path))
 
 
@@ -180,10 +172,10 @@ def test_cli_refuses_a_length_steps_file_for_another_group(capsys):
 
 
 def test_in_memory_data_are_checked_like_a_file():
-    _one_line_input_error(lambda: length_steps_from_arrays([1.0, 2.0, 0.0], 0.2, T1=[1, 1, 1], source="mine"),
+    one_line_input_error(lambda: length_steps_from_arrays([1.0, 2.0, 0.0], 0.2, T1=[1, 1, 1], source="mine"),
                           "mine, point 3", "a step of 0 nm")
-    _one_line_input_error(lambda: length_steps_from_arrays([1.0, 2.0, 3.0], 0.2, source="mine"), "give T1, T2")
-    _one_line_input_error(lambda: length_steps_from_arrays([1.0, 2.0, 3.0], [0.2, 0.2], T1=[1, 1, 1]),
+    one_line_input_error(lambda: length_steps_from_arrays([1.0, 2.0, 3.0], 0.2, source="mine"), "give T1, T2")
+    one_line_input_error(lambda: length_steps_from_arrays([1.0, 2.0, 3.0], [0.2, 0.2], T1=[1, 1, 1]),
                           "one entry per amplitude")
-    _one_line_input_error(lambda: from_arrays("length-steps", [1, 2, 3], [1, 1, 1], "T0"), "length_steps_from_arrays")
+    one_line_input_error(lambda: from_arrays("length-steps", [1, 2, 3], [1, 1, 1], "T0"), "length_steps_from_arrays")
     assert np.isnan(length_steps_from_arrays([1.0, 2.0, 3.0], 0.2, T1=[1, 1, 1]).T2).all()
