@@ -149,9 +149,11 @@ HEADER = "amplitude [nm], duration [ms], T1 [T0], T2 [T0]\n"
         (HEADER + "1, 9, 1.03, 1.02\n" + GOOD_ROWS, ["line 2", "9 ms is outside", "[0.01, 5] ms"]),
         (HEADER + "1, 0.2, , \n" + GOOD_ROWS, ["line 2", "neither T1 nor T2"]),
         (HEADER + "1, 0.2, 1.03, 1.02\n2, 0.2, 1.05, 1.02\n", ["2 step(s)", "at least 3"]),
+        ("amplitude [nm], duration [ms], T1 [relative], T2 [relative]\n1, 0.2, 103, 102\n2, 0.2, 1.05, 1.02\n"
+         "3, 0.2, 1.06, 1.02\n", ["line 2", "column 'T1 [relative]'", "103 times", "allowed 0-3", "[%]"]),
     ],
     ids=["no-duration", "unknown-column", "foreign-column", "zero-step", "step-too-large", "amplitude-unit",
-         "duration-unit", "force-unit", "duration-range", "no-value", "too-few"],
+         "duration-unit", "force-unit", "duration-range", "no-value", "too-few", "percent-as-relative"],
 )
 def test_bad_length_steps_files_are_refused_in_one_line(tmp_path, text, fragments):
     path = _write(tmp_path, text)

@@ -52,6 +52,7 @@ from ..protocols.loader import LENGTH_STEP_DURATION_MS, MAX_STEP_AMPLITUDE_NM
 from ..units import registry
 
 MIN_POINTS = 3  #: fewest data rows a file may hold (a curve needs at least three points)
+MAX_STEP_RATIO = 3.0  #: T1, T2 above this many T0 are a unit mistake (stretches reach about 2 T0)
 
 #: abscissa columns: name -> (internal unit, pint dimensionality, example unit, sign)
 _X_COLUMNS = {
@@ -178,6 +179,10 @@ def _check_steps(data: LengthStepData) -> None:
                              f"allowed step durations [{lo:g}, {hi:g}] ms")
         if math.isnan(t1) and math.isnan(t2):
             raise InputError(f"{data.point(i)}: neither T1 nor T2 is given; each step needs at least one")
+        for key, value in (("t1", t1), ("t2", t2)):
+            if not (math.isnan(value) or 0.0 <= value <= MAX_STEP_RATIO):
+                raise InputError(f"{data.point(i)}, column {data.columns[key]!r}: {value:g} times the isometric "
+                                 f"tension; allowed 0-{MAX_STEP_RATIO:g} (a percentage needs the unit [%])")
 
 
 def from_arrays(kind: str, x, y, y_mode: str, source: str = "in-memory data", comments=()) -> UserData:
