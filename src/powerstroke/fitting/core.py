@@ -248,7 +248,8 @@ def fit_model(
             raise InputError(f"{group or 'fit'}: " + unknown_parameter_message(name, params.specs))
     for name in list(start or {}) + list(bounds or {}):
         if name not in names:
-            hint = unknown_parameter_message(name, params.specs) if name not in params.specs else f"{name!r} is not fitted"
+            known = name in params.specs
+            hint = f"{name!r} is not fitted" if known else unknown_parameter_message(name, params.specs)
             raise InputError(f"{group or 'fit'}: start or bounds given for {hint}; fitted: {', '.join(names)}")
 
     observed = np.array(observed, dtype=float)  # copies: the result's arrays are made read-only
@@ -267,7 +268,8 @@ def fit_model(
 
     start_values, lower, upper = _start_and_bounds(params, names, start or {}, bounds or {}, group)
     coords = tuple(
-        _Coordinate(log=True, scale=1.0) if lo >= 0 and s0 > 0 else _Coordinate(log=False, scale=_linear_scale(name, s0))
+        _Coordinate(log=True, scale=1.0) if lo >= 0 and s0 > 0
+        else _Coordinate(log=False, scale=_linear_scale(name, s0))
         for name, s0, lo in zip(names, start_values, lower)
     )
     u0 = np.array([c.to_u(v) for c, v in zip(coords, start_values)])

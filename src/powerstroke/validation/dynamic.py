@@ -12,8 +12,8 @@ import numpy as np
 
 from ..analysis.transients import X_BAR_RETURN_NM, oscillation, rise_time
 from ..data import fhs_feature
-from ..experiments import (HOLD_BEFORE_MS, LINEAR_STEPS_NM, floor_intercept, isovelocity, length_step, load_clamp, t1_chord_ratio,
-                           tetanus)
+from ..experiments import (HOLD_BEFORE_MS, LINEAR_STEPS_NM, floor_intercept, isovelocity, length_step, load_clamp,
+                           t1_chord_ratio, tetanus)
 from ..model.steady import steady_state
 from ..parameters import ParameterSet
 from .checks import Check, on_figure
@@ -133,13 +133,13 @@ T1_LINEAR = fhs_feature("t1_chord_ratio", 0.2)[:2]  #: (1, tolerance)
 FAST_LADDER_NM = tuple(float(a) for a in np.arange(-5.0, 3.01, 0.25) if a != 0.0)  #: Fig. 5.6: "3 nm to -5 nm"
 FHS_DATA = "data/ford1977_features.csv"
 T2_ZERO = ("T2 after a 13.5 nm release is 0.25 T0; no phi and no floor reading reaches 0.1 with T2 taken "
-           "0.15 nm from x_bar_0: even with every bridge detached, F re-attaches 0.11 N_s0 while x_bar climbs back from 0, as in activation from rest "
-           "(docs/thesis-decoding.md section 12)")
+           "0.15 nm from x_bar_0: even with every bridge detached, F re-attaches 0.11 N_s0 while x_bar climbs "
+           "back from 0, as in activation from rest (docs/thesis-decoding.md section 12)")
 
 STRETCH_RECOVERY = ("2-5 ms; set by the bound on D as much as by phi: 6.6 ms with D_MIN = 0.1, 2.1 ms with 0.02 "
                     "(decoding record section 13)")
 CLIMB = ("x_bar takes 5.1 ms, not about 3: at v_a = 0, D = 1 and x_bar climbs at -v*(x_bar), set by chapter 4's "
-         "V_m; only a sign change of A85 could speed it (docs/thesis-decoding.md section 12)")
+         "V_m; A85's term, the only one that could speed it, hardly does (docs/thesis-decoding.md section 12)")
 
 DYNAMIC_CHECKS: tuple[Check, ...] = (
     # --- Sec. 5.1-5.2 without a figure: isovelocity steady states and the tetanus ---
