@@ -73,3 +73,19 @@ def test_compiled_integrator_agrees_with_lsoda(steps):
     fast, slow = simulate(protocol), simulate(protocol, engine="lsoda")
     assert np.max(np.abs(fast.tension - np.interp(fast.t, slow.t, slow.tension))) / THESIS.T0 < 1e-3
     assert fast.stats["slack_entries"] == slow.stats["slack_entries"]
+
+
+def test_the_time_at_the_d_bound_is_reported():
+    """Decoding record section 13: after a +2 nm stretch (0.2 ms) D sits at its bound for most of
+    the recovery (measured 4.63 ms, and 4.60 ms with LSODA's samples); after a -2 nm release only
+    at the very start (0.004 ms). 0.2 ms: the time is summed over sample intervals, and the
+    engines sample differently."""
+    from powerstroke.experiments import length_step
+
+    _, stretch = length_step(2.0, 0.2)
+    _, release = length_step(-2.0, 0.2)
+    _, stretch_lsoda = length_step(2.0, 0.2, engine="lsoda")
+    assert stretch.stats["time_at_D_bound_ms"] == pytest.approx(4.6, abs=0.2)
+    assert stretch_lsoda.stats["time_at_D_bound_ms"] == pytest.approx(stretch.stats["time_at_D_bound_ms"], abs=0.2)
+    assert release.stats["time_at_D_bound_ms"] < 0.05
+    assert stretch.at_D_bound.dtype == bool and stretch.at_D_bound.shape == stretch.t.shape

@@ -20,6 +20,7 @@ def run_table(result) -> tuple[list[str], np.ndarray]:
         "F [1/s]": result.F * PER_MS_TO_PER_S,
         "G [1/s]": result.G * PER_MS_TO_PER_S,
         "slack": result.slack.astype(float),
+        "D at bound": result.at_D_bound.astype(float),
         "step": result.segment.astype(float) + 1,
     }
     return list(columns), np.column_stack(list(columns.values()))

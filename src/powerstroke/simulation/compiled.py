@@ -48,8 +48,9 @@ KIND_VELOCITY, KIND_QUINTIC, KIND_LOAD = 0.0, 1.0, 2.0  #: constant velocity, qu
 
 # --- the samples: one column per sample, one row per quantity (internal units) -------------------
 ROW_T, ROW_N_S, ROW_X_BAR, ROW_SLACK_STATE, ROW_V_A, ROW_LENGTH, ROW_SLACK, ROW_VELOCITY, ROW_TENSION, ROW_THETA_DOT, \
-    ROW_F, ROW_G, ROW_SEGMENT = range(13)
-ROWS = 13  #: t, the state (5), slack flag, then v_a, tension, theta_dot, F, G, and the protocol step
+    ROW_F, ROW_G, ROW_SEGMENT, ROW_D_BOUND = range(14)
+AUX = 6  #: entries of the aux arrays that _rhs fills
+ROWS = 14  #: t, the state (5), slack flag, v_a, tension, theta_dot, F, G, the protocol step, D at its bound
 
 # --- statuses and counters returned by integrate ----------------------------------------------
 OK, TOO_MANY_STEPS, STEP_UNDERFLOW, RUNAWAY_STATUS, CHATTER = 0, 1, 2, 3, 4
@@ -175,7 +176,8 @@ def _velocity(t, y, spec, c, slack):
 
 @njit
 def _rhs(t, y, spec, c, slack, pinned, dy, aux):
-    """dy/dt as ``system.rhs``; aux = (v_a, theta_dot, F, G, free x_dot). Returns 1 if D was clipped."""
+    """dy/dt as ``system.rhs``; aux = (v_a, theta_dot, F, G, free x_dot, 1 if D is at its bound). Returns
+    1 if D was clipped."""
     v = _velocity(t, y, spec, c, slack)
     r = derivatives(max(y[1], 0.0), y[0], v, c)
     dy[0] = r.N_dot
@@ -194,6 +196,7 @@ def _rhs(t, y, spec, c, slack, pinned, dy, aux):
     aux[2] = r.F
     aux[3] = r.G
     aux[4] = r.x_dot
+    aux[5] = 1.0 if r.clipped else 0.0
     return 1 if r.clipped else 0
 
 
@@ -497,6 +500,7 @@ def _record(B, n, t, y, aux, slack, spec, c):
     B[ROW_F, n] = aux[2]
     B[ROW_G, n] = aux[3]
     B[ROW_SEGMENT, n] = spec[STEP_INDEX]
+    B[ROW_D_BOUND, n] = aux[5]
 
 
 # --- the integrator -------------------------------------------------------------------------------
@@ -520,10 +524,10 @@ def integrate(spec, y0, c, rtol, atol, sample_dt, slack0, pinned0, max_steps, me
     e = np.empty(5)
     ys = np.empty(5)
     dys = np.empty(5)
-    aux = np.empty(5)
-    aux0 = np.empty(5)
-    aux1 = np.empty(5)
-    auxs = np.empty(5)
+    aux = np.empty(AUX)
+    aux0 = np.empty(AUX)
+    aux1 = np.empty(AUX)
+    auxs = np.empty(AUX)
     f1 = np.empty(5)
     J = np.zeros((5, 5))
     ft = np.zeros(5)
@@ -772,7 +776,7 @@ def sample_block(T, Y, spec, c, slack, pinned):
     B = np.empty((ROWS, n))
     y = np.empty(5)
     dy = np.empty(5)
-    aux = np.empty(5)
+    aux = np.empty(AUX)
     for i in range(n):
         for j in range(5):
             y[j] = Y[j, i]

@@ -43,6 +43,7 @@ class SimulationResult:
     F: np.ndarray  #: [1/ms]
     G: np.ndarray  #: [1/ms]
     slack: np.ndarray  #: True while the fibre is held at the tension floor
+    at_D_bound: np.ndarray  #: True where D = 1 - phi theta' is held at D_MIN (docs/thesis-decoding.md section 13)
     segment: np.ndarray  #: index of the protocol step each sample belongs to
     segments: tuple[Segment, ...]
     constants: Constants
@@ -115,7 +116,11 @@ def simulate(protocol: Protocol, params: ParameterSet = THESIS, rtol: float = RT
         if not np.isfinite(data[row]).all():
             raise NumericalError(f"the run produced a non-finite {key}; please report the protocol")
     columns = {key: data[row] for key, row in _COLUMNS}  # rows of one C-ordered array: contiguous
-    return SimulationResult(**columns, slack=data[cc.ROW_SLACK] > 0.5, segment=data[cc.ROW_SEGMENT].astype(np.int64),
+    at_bound = data[cc.ROW_D_BOUND] > 0.5
+    # how long the regularisation governed x_bar: the intervals that start at a sample where D is at its bound
+    stats["time_at_D_bound_ms"] = float(np.sum(np.diff(data[cc.ROW_T])[at_bound[:-1]]))
+    return SimulationResult(**columns, slack=data[cc.ROW_SLACK] > 0.5, at_D_bound=at_bound,
+                            segment=data[cc.ROW_SEGMENT].astype(np.int64),
                             segments=tuple(segments), constants=c, params=params, protocol=protocol, stats=stats)
 
 
