@@ -198,7 +198,7 @@ class _Coordinate:
 def _linear_scale(name: str, start: float) -> float:
     """Unit of a linear coordinate: the larger of the start and the thesis's printed magnitude.
 
-    A start near zero (a re-identified A94 is -1.2 ms^2 against the printed 27) would otherwise
+    A start near zero (the adopted A94 is 0 against the printed 27 ms^2) would otherwise
     make the finite-difference step so small that simulated residuals, smooth only to the
     solver's tolerance, give a Jacobian of noise and the fit stalls where it began."""
     printed = THESIS_PRINTED.values().get(name, 0.0)

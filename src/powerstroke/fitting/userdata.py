@@ -181,8 +181,10 @@ def _check_steps(data: LengthStepData) -> None:
             raise InputError(f"{data.point(i)}: neither T1 nor T2 is given; each step needs at least one")
         for key, value in (("t1", t1), ("t2", t2)):
             if not (math.isnan(value) or 0.0 <= value <= MAX_STEP_RATIO):
-                raise InputError(f"{data.point(i)}, column {data.columns[key]!r}: {value:g} times the isometric "
-                                 f"tension; allowed 0-{MAX_STEP_RATIO:g} (a percentage needs the unit [%])")
+                header = data.columns[key]
+                hint = "" if "%" in header else " (a percentage needs the unit [%])"
+                raise InputError(f"{data.point(i)}, column {header!r}: {value:g} times the isometric tension; "
+                                 f"allowed 0-{MAX_STEP_RATIO:g}{hint}")
 
 
 def from_arrays(kind: str, x, y, y_mode: str, source: str = "in-memory data", comments=()) -> UserData:

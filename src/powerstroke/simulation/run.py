@@ -17,7 +17,7 @@ from .segments import Segment, build_segments
 from .system import MASSLESS, N_S, SLACK, V_A, X_BAR, Mode, rhs, sliding_velocity
 
 RTOL, ATOL = 1e-8, 1e-10
-#: samples on a fixed grid over a length step's ramp (compiled.GRID_DT); T1 within 1e-5 T0 of 1000 samples
+#: samples on a fixed grid over a length step's ramp (compiled.GRID_DT); T1 within 3e-4 T0 of 1000 samples
 STEP_SAMPLES = 50
 RUNAWAY_SPEED = 50.0  #: [nm/ms] stretch faster than this in a load clamp: the fibre is lost (no passive element)
 MAX_STEPS = 2_000_000  #: per segment in the compiled engine; a segment that needs more is stuck, not slow

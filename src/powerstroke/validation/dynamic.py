@@ -76,6 +76,8 @@ def _tetanus_x_bar_time(p):
     """Time from rest until x_bar first comes within X_BAR_RETURN_NM of x_bar_0 (as T2 reads it)."""
     r = tetanus(800.0, p)
     target = r.x_bar_0 - X_BAR_RETURN_NM
+    if not np.any(r.x_bar[1:] >= target):
+        return float("inf")  # never back: the check fails rather than the computation
     i = int(np.argmax(r.x_bar >= target))
     return float(np.interp(target, r.x_bar[i - 1:i + 1], r.t[i - 1:i + 1]))
 
