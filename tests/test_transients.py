@@ -10,7 +10,7 @@ import math
 import numpy as np
 import pytest
 
-from powerstroke.analysis.transients import final_value, oscillation, rise_time, t1_t2
+from powerstroke.analysis.transients import final_value, oscillation, rise_time, t1_t2, x_bar_return_time
 from powerstroke.errors import InputError
 
 # --- T1 / T2 ---------------------------------------------------------------------------------
@@ -245,3 +245,14 @@ def test_bad_input_is_refused_in_one_line(call, fragment):
     with pytest.raises(InputError) as err:
         call()
     assert fragment in str(err.value) and "\n" not in str(err.value)
+
+
+def test_x_bar_return_time_from_below_and_never():
+    """A climb from 0 to 8 nm in 8 ms: within 0.15 nm of 8 at 7.85 ms exactly (linear data, so
+    interpolation is exact to rounding); a record that never comes back gives NaN."""
+    t = np.linspace(0.0, 10.0, 11)
+    x = np.minimum(t, 8.0)
+    assert x_bar_return_time(t, x, 8.0, 0.0, 0.15) == pytest.approx(7.85, abs=1e-12)
+    assert math.isnan(x_bar_return_time(t, 0.5 * x, 8.0, 0.0, 0.15))
+    with pytest.raises(InputError, match="tol_nm must be positive"):
+        x_bar_return_time(t, x, 8.0, 0.0, 0.0)

@@ -35,15 +35,14 @@ def test_t2_of_large_releases_is_bounded_by_activation_from_rest():
     """
     import numpy as np
 
-    from powerstroke.analysis.transients import X_BAR_RETURN_NM
+    from powerstroke.analysis.transients import x_bar_return_time
     from powerstroke.experiments import length_step, tetanus
     from powerstroke.simulation.run import initial_state
 
     r = tetanus(800.0)
     N_iso, x_iso = initial_state(r.constants)[:2]
-    target = r.x_bar_0 - X_BAR_RETURN_NM
-    i = int(np.argmax(r.x_bar >= target))
-    bound = np.interp(target, r.x_bar[i - 1:i + 1], r.tension[i - 1:i + 1]) / (r.constants.k * N_iso * x_iso)
+    back = x_bar_return_time(r.t, r.x_bar, r.x_bar_0, r.t[0])
+    bound = np.interp(back, r.t, r.tension) / (r.constants.k * N_iso * x_iso)
     # 0.005: the bound moves by less than 1e-3 with the solver tolerance; more means the model changed
     assert bound == pytest.approx(0.112, abs=0.005)
     assert bound > 0.1

@@ -18,7 +18,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from powerstroke._jit import python_function
-from powerstroke.analysis.transients import X_BAR_RETURN_NM, t1_t2
+from powerstroke.analysis.transients import X_BAR_RETURN_NM, t1_t2, x_bar_return_time
 from powerstroke.experiments import length_step, tetanus
 from powerstroke.model.transient import build_constants, derivatives
 from powerstroke.parameters import THESIS
@@ -33,12 +33,8 @@ def tension_at_return(r, tol_nm: float) -> tuple[float, float]:
     are in ``experiments.length_step``.
     """
     y_iso = initial_state(r.constants)
-    T_iso = r.constants.k * y_iso[0] * y_iso[1]
-    target = r.x_bar_0 - tol_nm
-    i = int(np.argmax(r.x_bar >= target))
-    w = (target - r.x_bar[i - 1]) / (r.x_bar[i] - r.x_bar[i - 1])
-    return (float((r.tension[i - 1] + w * (r.tension[i] - r.tension[i - 1])) / T_iso),
-            float(r.t[i - 1] + w * (r.t[i] - r.t[i - 1])))
+    back = x_bar_return_time(r.t, r.x_bar, r.x_bar_0, r.t[0], tol_nm)
+    return float(np.interp(back, r.t, r.tension)) / (r.constants.k * y_iso[0] * y_iso[1]), back
 
 
 def bound_table():

@@ -147,23 +147,41 @@ def t1_t2(t, tension, x_bar, step_start: float, step_end: float, x_bar_0: float,
                          f"{t1_end:g} ms; sample the step more finely")
     T1 = float(tension[window].min() if amplitude < 0 else tension[window].max())
 
-    nan = float("nan")
-    tt, xx = _from(t, x_bar, step_end)
+    t_T2 = _return_time(t, x_bar, x_bar_0, step_end, tol_nm)
+    if math.isnan(t_T2):
+        return dict(T1=T1, T2=t_T2, phase2_duration=t_T2, t_T2=t_T2, returned=False)
+    return dict(T1=T1, T2=_interp_point(t, tension, t_T2), phase2_duration=t_T2 - step_end,
+                t_T2=t_T2, returned=True)
+
+
+def x_bar_return_time(t, x_bar, x_bar_0: float, start: float, tol_nm: float = X_BAR_RETURN_NM) -> float:
+    """The first time at or after ``start`` at which the linear interpolant of x_bar is within
+    ``tol_nm`` of ``x_bar_0`` [ms], as T2 is read (Sec. 5.2); NaN if it never comes back.
+
+    Also the end of x_bar's climb after activation from rest (Sec. 5.3.1: "about 3 ms").
+    """
+    where = "x_bar_return_time"
+    t, x_bar = _series(where, t, x_bar=x_bar)
+    start = _number(where, "start", start)
+    _inside(where, "start", start, t)
+    return _return_time(t, x_bar, _number(where, "x_bar_0", x_bar_0), start,
+                        _number(where, "tol_nm", tol_nm, positive=True))
+
+
+def _return_time(t: np.ndarray, x_bar: np.ndarray, x_bar_0: float, start: float, tol_nm: float) -> float:
+    tt, xx = _from(t, x_bar, start)
     dev = xx - x_bar_0
     inside = np.abs(dev) <= tol_nm
     if inside[0]:
-        t_T2 = step_end
-    else:
-        # first segment whose interpolant enters the band: it ends inside, or it jumps across
-        crosses = inside[1:] | (np.sign(dev[1:]) != np.sign(dev[:-1]))
-        if not np.any(crosses):
-            return dict(T1=T1, T2=nan, phase2_duration=nan, t_T2=nan, returned=False)
-        i = int(np.flatnonzero(crosses)[0])
-        edge = x_bar_0 + math.copysign(tol_nm, dev[i])  # the band edge on the side it comes from
-        frac = (xx[i] - edge) / (xx[i] - xx[i + 1])
-        t_T2 = float(tt[i] + frac * (tt[i + 1] - tt[i]))
-    return dict(T1=T1, T2=_interp_point(t, tension, t_T2), phase2_duration=t_T2 - step_end,
-                t_T2=t_T2, returned=True)
+        return float(start)
+    # first segment whose interpolant enters the band: it ends inside, or it jumps across
+    crosses = inside[1:] | (np.sign(dev[1:]) != np.sign(dev[:-1]))
+    if not np.any(crosses):
+        return float("nan")
+    i = int(np.flatnonzero(crosses)[0])
+    edge = x_bar_0 + math.copysign(tol_nm, dev[i])  # the band edge on the side it comes from
+    frac = (xx[i] - edge) / (xx[i] - xx[i + 1])
+    return float(tt[i] + frac * (tt[i + 1] - tt[i]))
 
 
 # --- rise and final values --------------------------------------------------------------------

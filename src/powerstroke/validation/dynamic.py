@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..analysis.transients import X_BAR_RETURN_NM, oscillation, rise_time
+from ..analysis.transients import oscillation, rise_time, x_bar_return_time
 from ..data import fhs_feature
 from ..experiments import (HOLD_BEFORE_MS, LINEAR_STEPS_NM, floor_intercept, isovelocity, length_step, load_clamp,
                            t1_chord_ratio, tetanus)
@@ -75,11 +75,8 @@ def _tetanus_rise(p):
 def _tetanus_x_bar_time(p):
     """Time from rest until x_bar first comes within X_BAR_RETURN_NM of x_bar_0 (as T2 reads it)."""
     r = tetanus(800.0, p)
-    target = r.x_bar_0 - X_BAR_RETURN_NM
-    if not np.any(r.x_bar[1:] >= target):
-        return float("inf")  # never back: the check fails rather than the computation
-    i = int(np.argmax(r.x_bar >= target))
-    return float(np.interp(target, r.x_bar[i - 1:i + 1], r.t[i - 1:i + 1]))
+    t = x_bar_return_time(r.t, r.x_bar, r.x_bar_0, r.t[0])
+    return float("inf") if np.isnan(t) else t  # never back: the check fails rather than the computation
 
 
 def load_step_run(load, p):
