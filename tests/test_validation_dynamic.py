@@ -7,21 +7,14 @@ cause, so they fail the day they start to pass.
 
 import pytest
 
-from powerstroke.validation import DYNAMIC_CHECKS, run_checks
+from powerstroke.validation import DYNAMIC_CHECKS
+
+from helpers import assert_check_passes, check_param
 
 
-def _param(check):
-    marks = [pytest.mark.xfail(strict=True, reason=check.known_failure)] if check.known_failure else []
-    return pytest.param(check, id=check.name, marks=marks)
-
-
-@pytest.mark.parametrize("check", [_param(c) for c in DYNAMIC_CHECKS])
+@pytest.mark.parametrize("check", [check_param(c) for c in DYNAMIC_CHECKS])
 def test_dynamic_check(check):
-    (result,) = run_checks(checks=[check])
-    assert result.passed, (
-        f"{check.name}: powerstroke {result.value:.5g}, expected {check.kind} {check.expected:g} "
-        f"(tol {check.tolerance:g}); {check.reason}"
-    )
+    assert_check_passes(check)
 
 
 def test_t2_of_large_releases_is_bounded_by_activation_from_rest():

@@ -8,14 +8,12 @@ import pytest
 
 from powerstroke.validation import STEADY_CHECKS, run_checks
 
+from helpers import assert_check_passes, check_param
 
-@pytest.mark.parametrize("check", STEADY_CHECKS, ids=[c.name for c in STEADY_CHECKS])
+
+@pytest.mark.parametrize("check", [check_param(c) for c in STEADY_CHECKS])
 def test_steady_check(check):
-    (result,) = run_checks(checks=[check])
-    assert result.passed, (
-        f"{check.name}: powerstroke {result.value:.5g}, expected {check.kind} {check.expected:g} "
-        f"(tol {check.tolerance:g}); {check.reason}"
-    )
+    assert_check_passes(check)
 
 
 def test_checks_can_fail():
