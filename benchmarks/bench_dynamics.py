@@ -70,15 +70,14 @@ CASES = {
     "load step 0.4 T0, 50 mm": (lambda engine: simulate(load_clamp(0.4, 400.0, 50.0), engine=engine), REPEAT),
     "4.5 ms ramp 0.2 T0, 10 mm": (lambda engine: simulate(load_clamp(0.2, 300.0, 10.0, ramp=4.5, mass=0.05),
                                                           engine=engine), REPEAT),
-    "15 clamps of Figs 5.7-5.10": (lambda engine: [_clamp_or_none(p, engine) for p in FIGURE_CLAMPS], 1),
+    "15 clamps of Figs 5.7-5.10": (lambda engine: [_clamp_or_none(i, p, engine) for i, p in enumerate(FIGURE_CLAMPS)], 1),
 }
 LSODA_FAILED: set[int] = set()  #: clamps LSODA cannot integrate (timed on neither side)
 
 
-def _clamp_or_none(protocol, engine):
+def _clamp_or_none(i, protocol, engine):
     """One of the figures' clamps; LSODA fails on some (it stalls on the D bound's kink, decoding
     record section 13): those are left out on both sides, and said so."""
-    i = FIGURE_CLAMPS.index(protocol)
     if i in LSODA_FAILED:
         return None
     try:

@@ -13,7 +13,7 @@ from powerstroke import THESIS
 from powerstroke.cli import main
 from powerstroke.experiments import length_step
 from powerstroke.fitting import from_arrays, read_user_csv
-from powerstroke.fitting.dynamic import CURVE_DEFAULT, fit_length_steps
+from powerstroke.fitting.dynamic import CURVE_DEFAULT, LENGTHENING, fit_length_steps
 from powerstroke.fitting.userdata import length_steps_from_arrays
 
 from helpers import one_line_input_error
@@ -26,7 +26,6 @@ BASE = THESIS.replace(A92=-10890.0, A94=168.1, A95_low=2.521e5)
 EXAMPLE_BASE = THESIS.replace(A92=-1.229e4, A94=0.0, A95_low=1.61e6)
 #: what the example file was made with (its comments): EXAMPLE_BASE with A94 = 10 ms^2 and A95_low x 0.8
 EXAMPLE_SET = EXAMPLE_BASE.replace(A94=10.0, A95_low=0.8 * EXAMPLE_BASE.A95_low)
-PHI = ("A92", "A94", "A95_low")  #: every constant of Eq. 5.10 that the tests pin
 STRETCHES_NM = (1.0, 2.0, 3.0)  #: A94 acts on stretches; releases move by < 3e-5 T0 (docs/fitting.md)
 DURATION_MS = 0.2
 #: zero-residual data: the limit is the solver's smoothness (1e-8 T0) over T1's sensitivity to
@@ -34,7 +33,7 @@ DURATION_MS = 0.2
 RECOVERY = 1e-4
 
 
-def _set_options(p, names=PHI):
+def _set_options(p, names=LENGTHENING):
     """``--set`` options that give the CLI's base set the values of ``names`` in ``p``."""
     return [f"--set={n}={getattr(p, n)!r} {p.specs[n].unit}" for n in names]
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import csv
 import io
+from functools import lru_cache
 from importlib import resources
 
 
@@ -14,6 +15,7 @@ def load_reference(name: str) -> list[dict[str, str]]:
     return list(csv.DictReader(io.StringIO("\n".join(lines))))
 
 
+@lru_cache(maxsize=None)  # read on every evaluation of a length-steps fit; the file never changes
 def fhs_feature(feature: str, step_duration_ms: float = 0.2) -> tuple[float, float, str]:
     """A characteristic point of Ford, Huxley & Simmons (1977): (value, tolerance, provenance)."""
     for row in load_reference("ford1977_features.csv"):
