@@ -113,8 +113,12 @@ class UserData:
         return f"{self.y_name} [{unit}]"
 
     def point(self, i: int) -> str:
-        """Where row ``i`` came from, for messages."""
-        return f"{self.source}, line {self.lines[i]}" if self.lines else f"{self.source}, point {i + 1}"
+        return _point(self.source, self.lines, i)
+
+
+def _point(source: str, lines: tuple[int, ...], i: int) -> str:
+    """Where row ``i`` came from, for messages: its file line, or its index for in-memory data."""
+    return f"{source}, line {lines[i]}" if lines else f"{source}, point {i + 1}"
 
 
 #: column names in messages about in-memory length-steps data (a file's own headers replace them)
@@ -140,8 +144,7 @@ class LengthStepData:
     kind = LENGTH_STEPS  # a class constant, not a field: what UserData.kind says for the other kinds
 
     def point(self, i: int) -> str:
-        """Where row ``i`` came from, for messages."""
-        return f"{self.source}, line {self.lines[i]}" if self.lines else f"{self.source}, point {i + 1}"
+        return _point(self.source, self.lines, i)
 
 
 def length_steps_from_arrays(amplitude_nm, duration_ms, T1=None, T2=None, source: str = "in-memory data",
@@ -339,9 +342,13 @@ def _length_step_columns(where, line, header, keys) -> dict[str, int]:
 def _step_unit(where, line, key, unit):
     """(unit, internal, dimension, example) for ``_factor``; the unit is required."""
     internal, dimension, example = _STEP_COLUMNS[key]
+    _require_unit(where, line, key, unit, example)
+    return unit, internal, dimension, example
+
+
+def _require_unit(where, line, key, unit, example):
     if not unit:
         raise InputError(f"{where}, line {line}: column {key!r} needs a unit in brackets, e.g. '{key} [{example}]'")
-    return unit, internal, dimension, example
 
 
 def _ratio_conversion(where, line, column, unit):
@@ -378,8 +385,7 @@ def _x_conversion(where, line, key, unit):
         if unit not in (None, "", "1", "-"):
             raise InputError(f"{where}, line {line}: pCa is dimensionless; write 'pCa' or 'pCa []', not [{unit}]")
         return 1.0, ""
-    if not unit:
-        raise InputError(f"{where}, line {line}: column {key!r} needs a unit in brackets, e.g. '{key} [{example}]'")
+    _require_unit(where, line, key, unit, example)
     factor = _factor(where, line, key, unit, internal, dimension, example)
     return sign * factor, internal
 
