@@ -29,6 +29,6 @@ def assert_check_passes(check):
 
     (result,) = run_checks(checks=[check])
     assert result.passed, (
-        f"{check.name}: powerstroke {result.value:.5g}, expected {check.kind} {check.expected:g} "
+        f"{check.name}: powerstroke {result.value:.5g}, expected {check.compare} {check.expected:g} "
         f"(tol {check.tolerance:g}); {check.reason}"
     )

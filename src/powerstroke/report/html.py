@@ -25,7 +25,7 @@ def status(result: CheckResult) -> str:
 def expected_text(check) -> str:
     e, tol = check.expected, check.tolerance
     return {"rel": f"{e:.4g} &plusmn; {100 * tol:.3g}%", "abs": f"{e:.4g} &plusmn; {tol:.3g}",
-            "max": f"&le; {e:.4g}", "min": f"&ge; {e:.4g}"}[check.kind]
+            "max": f"&le; {e:.4g}", "min": f"&ge; {e:.4g}"}[check.compare]
 
 
 def _esc(text: str) -> str:

@@ -7,6 +7,8 @@ list, and so will the reproduction report: one source of truth for pass and fail
 
 from __future__ import annotations
 
+import math
+import re
 from dataclasses import dataclass, replace
 from functools import lru_cache
 from typing import Callable
@@ -21,29 +23,57 @@ from ..model.steady import steady_state
 from ..parameters import THESIS, ParameterSet
 
 
+KINDS = ("prediction", "data", "identity")
+COMPARISONS = ("rel", "abs", "max", "min")
+
+
 @dataclass(frozen=True)
 class Check:
+    """One quantitative claim of the thesis or the data, and how powerstroke computes it.
+
+    ``kind`` says what a pass means: "prediction" (the thesis reports a number its model
+    predicts), "data" (an experimental fact the model should meet), "identity" (a definition,
+    or a value a parameter was fitted to: a consistency check that cannot count as reproduced).
+    """
+
     name: str
     expected: float  #: thesis or data value (for a bound check: the bound)
     compute: Callable[[ParameterSet], float]
     tolerance: float
-    kind: str  #: "rel" |x/e - 1| <= tol, "abs" |x - e| <= tol, "max" x <= e, "min" x >= e
+    compare: str  #: "rel" |x/e - 1| <= tol, "abs" |x - e| <= tol, "max" x <= e, "min" x >= e
     source: str
     reason: str
     figure: str = ""  #: the thesis figure the check belongs to ("4.6"), or "" for a section's values
     known_failure: str = ""  #: why the model does not reproduce this (the check is then expected to fail)
+    kind: str = "prediction"  #: prediction | data | identity (see the class docstring)
+    where: str = ""  #: seed-file line or equation of the claim ("line 1058", "Eq. 4.40")
+
+    def __post_init__(self):
+        if self.kind not in KINDS:
+            raise ValueError(f"check {self.name!r}: kind {self.kind!r}; allowed: {', '.join(KINDS)}")
+        if self.compare not in COMPARISONS:
+            raise ValueError(f"check {self.name!r}: compare {self.compare!r}; allowed: {', '.join(COMPARISONS)}")
+
+    @property
+    def id(self) -> str:
+        """A stable identifier: the name as a slug, bounds kept apart ("ge", "le"; unique, tested)."""
+        name = self.name.lower()
+        for sign, word in ((">=", " ge "), ("<=", " le "), ("<", " lt "), (">", " gt "), ("%", " pct "), ("+", " plus "),
+                           ("-", " minus ")):
+            name = name.replace(sign, word)
+        return re.sub(r"[^a-z0-9]+", "-", name).strip("-")
 
     def passes(self, value: float) -> bool:
         e, tol = self.expected, self.tolerance
-        if self.kind == "rel":
+        if not math.isfinite(value):
+            return False
+        if self.compare == "rel":
             return abs(value / e - 1) <= tol
-        if self.kind == "abs":
+        if self.compare == "abs":
             return abs(value - e) <= tol
-        if self.kind == "max":
+        if self.compare == "max":
             return value <= e
-        if self.kind == "min":
-            return value >= e
-        raise ValueError(self.kind)
+        return value >= e
 
 
 @dataclass(frozen=True)
