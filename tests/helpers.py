@@ -1,5 +1,6 @@
 """Helpers shared by the test modules (pytest puts this folder on sys.path)."""
 
+import numpy as np
 import pytest
 
 from powerstroke import InputError
@@ -32,3 +33,23 @@ def assert_check_passes(check):
         f"{check.name}: powerstroke {result.value:.5g}, expected {check.compare} {check.expected:g} "
         f"(tol {check.tolerance:g}); {check.reason}"
     )
+
+
+TIME_SLACK_MS = 1e-5  #: the engines may place a fast transient up to 10 ns apart (see tension_gap)
+
+
+def tension_gap(protocol):
+    """Largest tension difference / T0 between the engines at the compiled engine's samples, and the runs.
+
+    Each sample is compared with LSODA's tension within +/- TIME_SLACK_MS of it (the closest
+    value there). Where tension changes slowly this is the plain difference. Where it jumps (a
+    slack exit: the viscous term A46 v_a vanishes) or x_bar sweeps through x_bar_0 at hundreds of
+    nm/ms (the light-mass clamp: 345 nm/ms, tension changing by 900 T0/ms), a timing difference
+    of 4 ns alone is 3.6e-3 T0, which says nothing of the shape.
+    """
+    from powerstroke.simulation import simulate
+
+    fast, slow = simulate(protocol), simulate(protocol, engine="lsoda")
+    shifts = np.linspace(-TIME_SLACK_MS, TIME_SLACK_MS, 41)
+    gaps = np.min([np.abs(fast.tension - np.interp(fast.t + s, slow.t, slow.tension)) for s in shifts], axis=0)
+    return float(np.max(gaps)) / fast.T0, fast, slow

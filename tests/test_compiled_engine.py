@@ -18,6 +18,8 @@ from powerstroke import THESIS, NumericalError
 from powerstroke.protocols import protocol_from_dict
 from powerstroke.simulation import compiled, run, simulate
 
+from helpers import tension_gap as shared_tension_gap
+
 
 def clamp(load, duration, muscle_mm, **extra):
     return [{"kind": "hold", "duration": "1 ms"},
@@ -25,22 +27,9 @@ def clamp(load, duration, muscle_mm, **extra):
              **extra}]
 
 
-TIME_SLACK_MS = 1e-5  #: the engines may place a fast transient up to 10 ns apart (see tension_gap)
-
-
 def tension_gap(steps, head=None):
-    """Largest tension difference / T0 between the engines at the compiled engine's samples, and the runs.
-
-    Each sample is compared with LSODA's tension within +/- TIME_SLACK_MS of it (the closest
-    value there). Where tension changes slowly this is the plain difference. Where x_bar sweeps
-    through x_bar_0 at hundreds of nm/ms (the light-mass clamp: 345 nm/ms, tension changing by
-    900 T0/ms) a timing difference of 4 ns alone is 3.6e-3 T0, which says nothing of the shape.
-    """
-    protocol = protocol_from_dict({"protocol": head or {}, "step": steps})
-    fast, slow = simulate(protocol), simulate(protocol, engine="lsoda")
-    shifts = np.linspace(-TIME_SLACK_MS, TIME_SLACK_MS, 41)
-    gaps = np.min([np.abs(fast.tension - np.interp(fast.t + s, slow.t, slow.tension)) for s in shifts], axis=0)
-    return float(np.max(gaps)) / THESIS.T0, fast, slow
+    """helpers.tension_gap on a protocol given as its step tables."""
+    return shared_tension_gap(protocol_from_dict({"protocol": head or {}, "step": steps}))
 
 
 LOAD_CLAMPS = {

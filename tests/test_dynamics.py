@@ -13,6 +13,9 @@ from powerstroke.analysis.transients import t1_t2
 from powerstroke.protocols import protocol_from_dict
 from powerstroke.simulation import simulate
 
+from helpers import tension_gap
+
+
 def run(steps, **head):
     return simulate(protocol_from_dict({"protocol": head, "step": steps}))
 
@@ -69,9 +72,8 @@ def test_compiled_integrator_agrees_with_lsoda(steps):
     """The compiled engine (Dormand-Prince, Rodas5P where stiff) and scipy's LSODA integrate the same
     system: tension agrees within 1e-3 T0 at every sample (measured <= 2e-4), slack events included.
     Load clamps: tests/test_compiled_engine.py."""
-    protocol = protocol_from_dict({"step": steps})
-    fast, slow = simulate(protocol), simulate(protocol, engine="lsoda")
-    assert np.max(np.abs(fast.tension - np.interp(fast.t, slow.t, slow.tension))) / THESIS.T0 < 1e-3
+    gap, fast, slow = tension_gap(protocol_from_dict({"step": steps}))  # 10 ns of timing slack at the jumps
+    assert gap < 1e-3
     assert fast.stats["slack_entries"] == slow.stats["slack_entries"]
 
 

@@ -219,6 +219,14 @@ def _events(t, y, aux, spec, c, slack, pinned):
 
 
 @njit
+def _starts_slack(spec, slack, g):
+    """Under length control, is the fibre slack from this instant on? It is when a shortening
+    command begins (a ramp or trace piece, or a restart) with the tension it would give already at
+    or below the floor: no downward crossing of the floor is left to detect."""
+    return spec[KIND] != KIND_LOAD and not slack and g[1] <= 0.0
+
+
+@njit
 def _crossed(ga, gb):
     """Which event (0, 1) crosses between event values ga and gb (pin first), or -1."""
     if ga[0] > 0.0 and gb[0] <= 0.0:
@@ -552,6 +560,14 @@ def integrate(spec, y0, c, rtol, atol, sample_dt, slack0, pinned0, max_steps, me
         _rhs(t, y, spec, c, slack, pinned, K[0], aux0)
         nfev += 1
     g_prev = _events(t, y, aux0, spec, c, slack, pinned)
+    entries = 0
+    if _starts_slack(spec, slack, g_prev):
+        slack = np.bool_(True)
+        y[2] = 0.0
+        entries = 1
+        _rhs(t, y, spec, c, slack, pinned, K[0], aux0)
+        nfev += 1
+        g_prev = _events(t, y, aux0, spec, c, slack, pinned)
     # Constants passed to compiled functions are wrapped (np.int64, np.bool_): numba compiles the
     # callee once more for every literal argument value.
     n = np.int64(0)
@@ -568,7 +584,7 @@ def integrate(spec, y0, c, rtol, atol, sample_dt, slack0, pinned0, max_steps, me
     h = min(1e-3, t_end - t)
     err_old = 1e-4  # the previous accepted step's error (PI control)
     after_reject = np.bool_(False)
-    steps = events = clipped = entries = stiff_steps = switches = rejected = 0
+    steps = events = clipped = stiff_steps = switches = rejected = 0
     while t < t_end - 1e-12:
         if steps >= max_steps:
             info[I_STATUS] = TOO_MANY_STEPS
@@ -746,6 +762,13 @@ def integrate(spec, y0, c, rtol, atol, sample_dt, slack0, pinned0, max_steps, me
         _rhs(t, y, spec, c, slack, pinned, K[0], aux0)
         nfev += 1
         g_prev = _events(t, y, aux0, spec, c, slack, pinned)
+        if _starts_slack(spec, slack, g_prev):  # taut again, but the command already pulls below the floor
+            slack = np.bool_(True)
+            y[2] = 0.0
+            entries += 1
+            _rhs(t, y, spec, c, slack, pinned, K[0], aux0)
+            nfev += 1
+            g_prev = _events(t, y, aux0, spec, c, slack, pinned)
         if spec[KIND] == KIND_LOAD and g_prev[1] < 0.0:  # overloaded at the restart
             info[I_STATUS] = RUNAWAY_STATUS
             break

@@ -87,9 +87,13 @@ def simulate(protocol: Protocol, params: ParameterSet = THESIS, rtol: float = RT
     segments = build_segments(protocol, params.V_m)
     chunks, stats = [], {"nfev": 0, "events": 0, "slack_entries": 0, "D_clipped": 0, "segments": len(segments)}
     counter = [0, 0]  # clipped D, right-hand-side evaluations
+    slack = False  # the fibre longer than commanded, held at the floor: carried from segment to segment
     for k, seg in enumerate(segments):
         if seg.reset:
             y = np.zeros(5)
+        if seg.reset or seg.load_controlled:
+            # Activation from rest starts taut; a load clamp has no commanded length to fall behind.
+            slack, y[SLACK] = False, 0.0
         if seg.load_controlled:
             # The load starts from the tension the fibre holds when the clamp begins.
             start = python_function(tension)(y[X_BAR], y[N_S], y[V_A], c) / c.T0  # plain Python: no compile
@@ -97,9 +101,9 @@ def simulate(protocol: Protocol, params: ParameterSet = THESIS, rtol: float = RT
             if seg.mass <= MASSLESS:
                 y[V_A] = sliding_velocity(seg.t0, y, Mode(seg, False, floor), c)
         if engine == "compiled":
-            y = _integrate_compiled(seg, y, c, floor, (rtol, atol), counter, stats, chunks)
+            y, slack = _integrate_compiled(seg, y, slack, c, floor, (rtol, atol), counter, stats, chunks)
         else:
-            y = _integrate_segment(seg, y, c, floor, (rtol, atol), counter, stats, chunks, protocol)
+            y, slack = _integrate_segment(seg, y, slack, c, floor, (rtol, atol), counter, stats, chunks, protocol)
         if progress is not None:
             progress(seg.t1, segments[-1].t1)
     stats["D_clipped"] = counter[0]
@@ -144,13 +148,13 @@ def _spec(seg: Segment, floor: float) -> np.ndarray:
     return spec
 
 
-def _integrate_compiled(seg, y, c, floor, tolerances, counter, stats, chunks):
-    """One segment with the compiled engine (simulation/compiled.py). Returns the end state."""
+def _integrate_compiled(seg, y, slack, c, floor, tolerances, counter, stats, chunks):
+    """One segment with the compiled engine (simulation/compiled.py), from state ``y`` and slack
+    flag ``slack``. Returns the end state and whether the fibre is slack at the end."""
     y = y.copy()
-    y[SLACK] = 0.0
     pinned = bool(y[X_BAR] <= 0.0)  # released inside if x_bar is free to rise
-    block, y, info, t_info = cc.integrate(_spec(seg, floor), y, c, tolerances[0], tolerances[1], seg.max_step, False,
-                                          pinned, MAX_STEPS, _COMPILED_METHOD)
+    block, y, info, t_info = cc.integrate(_spec(seg, floor), y, c, tolerances[0], tolerances[1], seg.max_step,
+                                          bool(slack), pinned, MAX_STEPS, _COMPILED_METHOD)
     status = info[cc.I_STATUS]
     if status != cc.OK:
         if status == cc.RUNAWAY_STATUS:
@@ -167,18 +171,22 @@ def _integrate_compiled(seg, y, c, floor, tolerances, counter, stats, chunks):
         stats[key] = stats.get(key, 0) + int(info[index])
     counter[0] += int(info[cc.I_CLIPPED])
     chunks.append(block)
-    return y
+    return y, bool(info[cc.I_SLACK])
 
 
-def _integrate_segment(seg, y, c, floor, tolerances, counter, stats, chunks, protocol):
-    """One segment, restarted at every event (slack entry/exit, x_bar pinned/freed). Returns the end state."""
+def _integrate_segment(seg, y, slack, c, floor, tolerances, counter, stats, chunks, protocol):
+    """One segment, restarted at every event (slack entry/exit, x_bar pinned/freed), from state ``y``
+    and slack flag ``slack``. Returns the end state and the slack flag at the end."""
     from scipy.integrate import solve_ivp  # imported here: 0.3 s that the compiled engine does not need
     rtol, atol = tolerances
     y = y.copy()
-    y[SLACK] = 0.0
-    t, slack = seg.t0, False
-    pinned = y[X_BAR] <= 0.0 and _free_x_dot(t, y, Mode(seg, False, floor), c) <= 0.0
+    t = seg.t0
+    pinned = y[X_BAR] <= 0.0 and _free_x_dot(t, y, Mode(seg, slack, floor), c) <= 0.0
     while t < seg.t1 - 1e-12:
+        if not seg.load_controlled and not slack and _slack_event(Mode(seg, False, floor), c, floor)(t, y) <= 0.0:
+            # A shortening command that starts (or restarts) with the tension already at the floor: slack at once.
+            slack, y[SLACK] = True, 0.0
+            stats["slack_entries"] += 1
         mode = Mode(seg, slack, floor, pinned)
         if seg.load_controlled and _overloaded(t, y, mode, c) > 0.0:
             raise _runaway(seg, t)
@@ -205,7 +213,7 @@ def _integrate_segment(seg, y, c, floor, tolerances, counter, stats, chunks, pro
             stats["slack_entries"] += slack
             y[SLACK] = 0.0
         t = np.nextafter(t, np.inf)
-    return y
+    return y, slack
 
 
 def _with_start_load(seg: Segment, start: float) -> Segment:

@@ -1,0 +1,129 @@
+"""Length control holds: the fibre ends every length command at the commanded length once it is
+taut again, and the tension never falls below the floor while the fibre shortens.
+
+The commanded length is worked out here from the protocol alone (the sum of the steps'
+amplitudes, velocity x duration and the traces' last points), not from anything the engines
+compute, so these tests are independent of the segment handling that the two engines share.
+The floor (Sec. 5.2, seed line 1242: "a fixed tension of one percent of the isometric tension
+to prevent the muscle from going slack during shortening ramps") is read as: when a shortening
+command would pull the tension below the floor, the fibre shortens under the floor tension,
+longer than commanded (slack), until it has caught up with the command.
+"""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from powerstroke.protocols import load_protocol
+from powerstroke.protocols.schema import Activate, Hold, LengthStep, LengthTrace, LoadClamp, Protocol, Ramp
+from powerstroke.simulation import simulate
+
+from helpers import tension_gap
+
+EXAMPLES = Path(__file__).parent.parent / "examples" / "protocols"
+LENGTH_TOL_NM = 0.01  #: the issue's bound; the engines reach 1e-8 nm, this leaves room for traces' rounding
+FLOOR_TOL = 1e-6  #: [T0] the floor event is bisected to 1e-12 ms; at 1e3 T0/ms that is 1e-9 T0
+
+
+def assert_length_control_holds(protocol: Protocol, r=None):
+    """At the end of every length command the fibre is at the commanded length (taut) or longer
+    (still slack, held at the floor); while it shortens under length control, the tension is at
+    or above the floor. Returns the run."""
+    r = r or simulate(protocol)
+    t, target = 0.0, 0.0
+    for step in protocol.steps:
+        t += step.duration + (step.recovery if isinstance(step, LengthStep) else 0.0)
+        i = np.searchsorted(r.t, t + 1e-9) - 1  # the step's last sample
+        if isinstance(step, Activate):
+            target = 0.0  # activation from rest starts the length count at 0 (the runner resets the state)
+        elif isinstance(step, Ramp):
+            target += step.velocity * step.duration
+        elif isinstance(step, LengthStep):
+            target += step.amplitude
+        elif isinstance(step, LengthTrace):
+            target += step.length[-1]
+        elif isinstance(step, LoadClamp):
+            target = r.length[i]  # no commanded length: the next command starts where the load left the fibre
+            continue
+        if r.slack[i]:
+            assert r.length[i] - target > -LENGTH_TOL_NM, (step, r.length[i], target)  # longer, never shorter
+        else:
+            assert r.length[i] == pytest.approx(target, abs=LENGTH_TOL_NM), (step, r.t[i])
+    length_control = np.ones(r.t.size, dtype=bool)
+    for seg in r.segments:
+        if seg.load_controlled:
+            length_control[(r.t > seg.t0) & (r.t <= seg.t1)] = False
+    shortening = length_control & (r.velocity < -1e-9)
+    assert np.all(r.tension[shortening] / r.T0 >= protocol.tension_floor - FLOOR_TOL), \
+        float(np.min(r.tension[shortening] / r.T0))
+    assert np.all(r.tension[length_control] >= -FLOOR_TOL * r.T0)
+    return r
+
+
+@pytest.mark.parametrize("name", sorted(p.name for p in EXAMPLES.glob("*.toml")))
+def test_every_example_protocol_ends_its_length_commands_where_commanded(name):
+    assert_length_control_holds(load_protocol(EXAMPLES / name))
+
+
+@pytest.mark.parametrize("amplitude, duration", [(-8.0, 0.2), (-13.5, 0.2), (-6.0, 0.1), (-5.0, 0.01)])
+def test_a_release_that_reaches_the_floor_reaches_its_commanded_length(amplitude, duration):
+    """The releases of the issue that ended 1.7-3.9 nm short when the slack was dropped at the
+    ramp's end: the slack is carried into the recovery and taken up there."""
+    protocol = Protocol(steps=(Hold(1.0), LengthStep(amplitude, duration, 30.0)))
+    r = assert_length_control_holds(protocol)
+    end_of_ramp = np.searchsorted(r.t, 1.0 + duration + 1e-9)
+    assert r.slack[end_of_ramp], "the fibre is still slack when the command stops"
+    assert r.length[-1] == pytest.approx(amplitude, abs=LENGTH_TOL_NM)
+    assert not r.slack[-1]
+
+
+def test_a_shortening_ramp_that_starts_below_the_floor_is_slack_at_once():
+    """15.7 ms into a tetanus at 1 mM ATP, a ramp at -50 um/s would pull the tension to -0.07 T0
+    at its first instant (the viscous term A46 v_a): there is no crossing of the floor to detect."""
+    protocol = Protocol(steps=(Activate(15.7), Ramp(-50.0, 0.145), Hold(20.0)), atp_mM=1.0)
+    r = assert_length_control_holds(protocol)
+    assert r.slack[(r.t > 15.7) & (r.t < 15.7 + 0.145)].all()
+
+
+def test_the_engines_agree_where_the_slack_spans_a_segment_boundary():
+    """LSODA and the compiled engine share the segment handling, so each is also held to the
+    commanded length above; here they are held to each other (1e-3 T0, docs/design.md)."""
+    cases = [Protocol(steps=(Hold(1.0), LengthStep(-8.0, 0.2, 20.0))),
+             Protocol(steps=(Activate(15.7), Ramp(-50.0, 0.145), Hold(10.0)), atp_mM=1.0),
+             Protocol(steps=(Hold(1.0), Ramp(-30.0, 0.3), Ramp(-5.0, 0.3), Hold(15.0)))]
+    for protocol in cases:
+        gap, fast, slow = tension_gap(protocol)
+        assert_length_control_holds(protocol, slow)
+        assert fast.stats["slack_entries"] == slow.stats["slack_entries"] >= 1
+        assert gap < 1e-3
+
+
+times = st.floats(0.01, 3.0)
+step_kinds = st.one_of(
+    st.builds(LengthStep, st.floats(-15.0, 6.0).filter(lambda a: abs(a) > 0.05), st.floats(0.01, 2.0),
+              st.floats(0.5, 20.0)),
+    st.builds(Ramp, st.floats(-50.0, 20.0), times),
+    st.builds(Hold, times),
+    st.lists(st.tuples(st.floats(0.01, 1.0), st.floats(-20.0, 20.0)), min_size=1, max_size=5).map(
+        lambda pieces: _trace(pieces)),
+)
+
+
+def _trace(pieces):
+    """A piecewise-linear trace whose pieces stay within the ramp's speed limit."""
+    t, x, times_, lengths = 0.0, 0.0, [0.0], [0.0]
+    for dt, speed in pieces:
+        t, x = t + dt, x + speed * dt
+        times_.append(t)
+        lengths.append(x)
+    return LengthTrace(tuple(times_), tuple(lengths))
+
+
+@settings(max_examples=60, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow])
+@given(st.lists(step_kinds, min_size=1, max_size=4), st.sampled_from([1.0, 5.0]), st.floats(5.0, 7.0))
+def test_any_sequence_of_length_commands_ends_where_commanded(steps, atp, pca):
+    protocol = Protocol(steps=(Activate(50.0), *steps, Hold(30.0)), atp_mM=atp, pca=pca)
+    assert_length_control_holds(protocol)
