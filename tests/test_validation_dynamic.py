@@ -17,27 +17,29 @@ def test_dynamic_check(check):
     assert_check_passes(check)
 
 
-def test_t2_of_large_releases_is_bounded_by_activation_from_rest():
-    """Why the 13.5 nm check is a known failure (docs/thesis-decoding.md section 12).
+@pytest.mark.parametrize("release_nm", [10.0, 13.5, 15.0])
+def test_t2_of_large_releases_is_set_by_isotonic_shortening_at_the_floor(release_nm):
+    """Why T2 stops depending on the release beyond about 8 nm (docs/thesis-decoding.md section 12).
 
-    A release that drives x_bar to 0 can at best detach every bridge. What follows is then an
-    activation from rest (N_s = 0, x_bar = 0, fixed length): while x_bar climbs back to x_bar_0,
-    F re-attaches bridges. The tetanus from rest gives that tension when x_bar returns, a lower
-    bound on T2 whatever phi is (at v_a = 0 Eq. 5.9 leaves D = 1). The bound is 0.112 T0, above the
-    fact's 0.1; this test fails, and tells whoever changes the model to revisit the xfail, if it drops.
+    A release that reaches the floor leaves the fibre slack, shortening under the floor tension
+    (Sec. 5.2: "a fixed tension of one percent"), until it has caught up with the command. That
+    is an isotonic contraction at 0.01 T0, which settles to its steady state (N_s ~ 2% of N_s0)
+    long before a release of 10 nm or more is taken up. T2 is then the tension when x_bar returns
+    after a switch from steady isotonic shortening at the floor to isometric. The same switch is
+    built here by another route, a massless load clamp at the floor followed by a hold, and both
+    must give the same tension within the engines' agreement (1e-3 T0, docs/design.md).
     """
     import numpy as np
 
     from powerstroke.analysis.transients import x_bar_return_time
-    from powerstroke.experiments import length_step, tetanus
-    from powerstroke.simulation.run import initial_state
+    from powerstroke.experiments import length_step
+    from powerstroke.protocols.schema import Hold, LoadClamp, Protocol
+    from powerstroke.simulation import simulate
 
-    r = tetanus(800.0)
-    N_iso, x_iso = initial_state(r.constants)[:2]
-    back = x_bar_return_time(r.t, r.x_bar, r.x_bar_0, r.t[0])
-    bound = np.interp(back, r.t, r.tension) / (r.constants.k * N_iso * x_iso)
-    # 0.005: the bound moves by less than 1e-3 with the solver tolerance; more means the model changed
-    assert bound == pytest.approx(0.112, abs=0.005)
-    assert bound > 0.1
-    d, _ = length_step(-13.5, 0.2)
-    assert d["T2"] >= bound  # the floor keeps N_s higher than the all-detached bound, never lower
+    floor = Protocol(steps=()).tension_floor
+    clamp = LoadClamp(load=floor, ramp=0.0, duration=20.0, mass=0.0, viscosity=0.0, half_sarcomeres=1e4)
+    r = simulate(Protocol(steps=(Hold(1.0), clamp, Hold(20.0))))
+    back = x_bar_return_time(r.t, r.x_bar, r.x_bar_0, 21.0)
+    T2_from_floor_state = np.interp(back, r.t, r.tension) / r.tension[0]
+    d, _ = length_step(-release_nm, 0.2)
+    assert d["T2"] == pytest.approx(T2_from_floor_state, abs=1e-3)

@@ -1,10 +1,12 @@
-"""Why T2 after a 13.5 nm release stays above 0.1 T0 (docs/thesis-decoding.md section 12).
+"""T2 after large releases: what sets it (docs/thesis-decoding.md section 12).
 
 Run from the repository root: ``python docs/investigations/t2_large_releases.py`` (about a
-minute). It prints the three tables of section 12:
+minute). It prints the tables of section 12:
 
-1. the lower bound on T2 set by activation from rest, for several readings of "x_bar had
-   approximately reached its isometric steady-state value";
+1. T2 after 0.2 ms releases with the slack carried until the fibre has caught up with the
+   command: T1, T2, N_s, when the slack is taken up and where x_bar is then;
+   the same switch built as a massless load clamp at the floor followed by a hold;
+   T2 of large releases for other values of the floor;
 2. T2 under the examined alternative reading of the 1% floor (the fibre follows the command,
    x_bar may go negative, the floor only bounds the reported tension), integrated here with
    LSODA on the package's own right-hand side, since the package does not implement it;
@@ -18,11 +20,13 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from powerstroke._jit import python_function
-from powerstroke.analysis.transients import X_BAR_RETURN_NM, t1_t2, x_bar_return_time
-from powerstroke.experiments import length_step, tetanus
+from powerstroke.analysis.transients import t1_t2, x_bar_return_time
+from powerstroke.experiments import HOLD_BEFORE_MS, length_step, tetanus
 from powerstroke.model.transient import build_constants, derivatives
 from powerstroke.parameters import THESIS
 from powerstroke.protocols.profiles import quintic_velocity
+from powerstroke.protocols.schema import Hold, LengthStep, LoadClamp, Protocol
+from powerstroke.simulation import simulate
 from powerstroke.simulation.run import initial_state
 
 
@@ -37,15 +41,33 @@ def tension_at_return(r, tol_nm: float) -> tuple[float, float]:
     return float(np.interp(back, r.t, r.tension)) / (r.constants.k * y_iso[0] * y_iso[1]), back
 
 
-def bound_table():
-    r = tetanus(800.0, THESIS)
-    print("1. Activation from rest (N_s = 0, x_bar = 0): tension when x_bar returns")
-    print("   tol [nm]  time [ms]  tension [T0]")
-    for tol in (0.05, X_BAR_RETURN_NM, 0.3, 0.4, 0.8, 1.6):
-        T, t = tension_at_return(r, tol)
-        print(f"   {tol:8.2f}  {t:9.2f}  {T:12.3f}")
-    d, _ = length_step(-13.5, 0.2)
-    print(f"   package: T2 after a 13.5 nm release (0.2 ms) = {d['T2']:.3f} T0\n")
+def slack_table():
+    print("1. Releases in 0.2 ms; the slack carried until the fibre catches up with the command")
+    print("   release [nm]  T1 [T0]  T2 [T0]  min N_s/N_s0  N_s/N_s0 at T2  taut after [ms]  x_bar then [nm]")
+    for a in (-4.0, -6.0, -7.0, -7.5, -8.0, -10.0, -13.5, -15.0):
+        d, r = length_step(a, 0.2)
+        slack = np.nonzero(r.slack)[0]
+        taut = r.t[slack[-1] + 1] - HOLD_BEFORE_MS if slack.size else float("nan")
+        x_taut = r.x_bar[slack[-1] + 1] if slack.size else float("nan")
+        n_T2 = np.interp(d["t_T2"], r.t, r.N_s) / r.N_s[0]
+        print(f"   {a:13.1f}  {d['T1']:7.3f}  {d['T2']:7.3f}  {r.N_s.min() / r.N_s[0]:12.3f}  {n_T2:14.3f}"
+              f"  {taut:15.2f}  {x_taut:15.2f}")
+    clamp = LoadClamp(load=0.01, ramp=0.0, duration=20.0, mass=0.0, viscosity=0.0, half_sarcomeres=1e4)
+    r = simulate(Protocol(steps=(Hold(1.0), clamp, Hold(20.0))))
+    i = np.searchsorted(r.t, 21.0)
+    back = x_bar_return_time(r.t, r.x_bar, r.x_bar_0, 21.0)
+    print(f"   massless load clamp at 0.01 T0 for 20 ms, then a hold: N_s/N_s0 {r.N_s[i] / r.N_s[0]:.3f}, "
+          f"x_bar {r.x_bar[i]:.3f} nm, v_a {r.velocity[i - 1]:.3f} um/s; tension when x_bar returns "
+          f"{np.interp(back, r.t, r.tension) / r.tension[0]:.4f} T0")
+    print("   floor [T0]  T2 after 6, 8, 13.5 nm [T0]")
+    for floor in (0.0025, 0.005, 0.01, 0.02, 0.05):
+        row = []
+        for a in (-6.0, -8.0, -13.5):
+            r = simulate(Protocol(steps=(Hold(HOLD_BEFORE_MS), LengthStep(a, 0.2, 40.0)), tension_floor=floor))
+            row.append(t1_t2(r.t, r.tension / r.tension[0], r.x_bar, HOLD_BEFORE_MS, HOLD_BEFORE_MS + 0.2,
+                             r.x_bar_0, a)["T2"])
+        print(f"   {floor:10.4f}  " + "  ".join(f"{v:.3f}" for v in row))
+    print()
 
 
 def follow_command(a_nm: float, duration_ms: float, p=THESIS, hold_ms: float = 60.0):
@@ -94,6 +116,6 @@ def a85_table():
 
 
 if __name__ == "__main__":
-    bound_table()
+    slack_table()
     alternative_floor_table()
     a85_table()

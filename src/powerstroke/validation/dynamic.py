@@ -9,6 +9,7 @@ mark them strict xfails and the report shows them as known failures.
 from __future__ import annotations
 
 import numpy as np
+from scipy.optimize import brentq
 
 from ..analysis.transients import oscillation, rise_time, x_bar_return_time
 from ..data import fhs_feature
@@ -126,14 +127,35 @@ def _warm_minus_cold(key):
 T1_ZERO = "an intercept found to 1e-6 nm; +/-1 nm is the issue's bound on a feature read off FHS Fig. 13"
 T1_ZERO_02, T1_TOL_02, _ = fhs_feature("t1_zero_release", 0.2)
 T1_ZERO_01, T1_TOL_01, _ = fhs_feature("t1_zero_release", 0.1)
-T2_ZERO_RELEASE = fhs_feature("t2_zero_release", 0.2)[0]
+T2_ZERO_RELEASE, T2_ZERO_TOL, _ = fhs_feature("t2_zero_release", 0.2)
 PHASE2 = (fhs_feature("phase2_min")[0], fhs_feature("phase2_max")[0])
 T1_LINEAR = fhs_feature("t1_chord_ratio", 0.2)[:2]  #: (1, tolerance)
 FAST_LADDER_NM = tuple(float(a) for a in np.arange(-5.0, 3.01, 0.25) if a != 0.0)  #: Fig. 5.6: "3 nm to -5 nm"
 FHS_DATA = "data/ford1977_features.csv"
-T2_ZERO = ("T2 after a 13.5 nm release is 0.25 T0; no phi and no floor reading reaches 0.1 with T2 taken "
-           "0.15 nm from x_bar_0: even with every bridge detached, F re-attaches 0.11 N_s0 while x_bar climbs "
-           "back from 0, as in activation from rest (docs/thesis-decoding.md section 12)")
+T2_ABOUT_ZERO = 0.1  #: [T0] "T2 ... near zero" (seed line 1306) read as below 0.1 T0
+T2_FLOOR_STATE = ("every release that reaches the floor ends in isotonic shortening at the floor (N_s 2% of N_s0, "
+                  "x_bar 4.87 nm); x_bar's return from there gives T2 = 0.098 T0 whatever the release "
+                  "(docs/thesis-decoding.md section 12)")
+T2_ZERO_EARLY = ("T2 is down to 0.1 T0 after a 7.76 nm release, not 13-14: beyond the floor every release ends in the "
+                 "same isotonic state at the floor, from which T2 is 0.098 T0 (docs/thesis-decoding.md section 12)")
+
+
+def _N_s_at_T2(amplitude):
+    def compute(p):
+        d, r = length_step(amplitude, 0.2, params=p)
+        return float(np.interp(d["t_T2"], r.t, r.N_s) / r.N_s[0])
+    return compute
+
+
+def _first_release_with_T2_about_zero(p):
+    """The smallest release (0.2 ms) after which T2 <= T2_ABOUT_ZERO [nm]: 0.5 nm scan from 4 nm, then Brent."""
+    T2 = lambda a: length_step(-a, 0.2, params=p)[0]["T2"] - T2_ABOUT_ZERO  # noqa: E731
+    grid = np.arange(4.0, 20.01, 0.5)
+    for lo, hi in zip(grid, grid[1:]):
+        if T2(hi) <= 0.0 < T2(lo):
+            return float(brentq(T2, lo, hi, xtol=1e-3))
+    return float("inf")  # never as low: the check fails
+
 
 STRETCH_RECOVERY = ("2-5 ms; set by the bound on D as much as by phi: 6.6 ms with D_MIN = 0.1, 2.1 ms with 0.02 "
                     "(decoding record section 13)")
@@ -168,9 +190,17 @@ DYNAMIC_CHECKS: tuple[Check, ...] = (
                 (lambda p, a=a: t1_chord_ratio(a, 0.2, p)), T1_LINEAR[1], "abs", FHS_DATA,
                 "'T1 nearly linear for small steps'; 25% is powerstroke's reading of 'nearly'")
           for a in LINEAR_STEPS_NM),
-        Check(f"T2 after a {T2_ZERO_RELEASE:g} nm release, 0.2 ms [T0] <", 0.1, _step(-T2_ZERO_RELEASE), 0, "max",
-              FHS_DATA,
-              "T2 falls to about zero near one working stroke", known_failure=T2_ZERO),
+        Check(f"T2 after a {T2_ZERO_RELEASE:g} nm release, 0.2 ms [T0] <", T2_ABOUT_ZERO, _step(-T2_ZERO_RELEASE), 0,
+              "max", FHS_DATA, "'T2 and N_s are near zero' (line 1306), read as below 0.1 T0; " + T2_FLOOR_STATE,
+              kind="data", where="line 1306; data/ford1977_features.csv t2_zero_release"),
+        Check(f"N_s when T2 is read, {T2_ZERO_RELEASE:g} nm release, 0.2 ms [N_s0] <", T2_ABOUT_ZERO,
+              _N_s_at_T2(-T2_ZERO_RELEASE), 0, "max", "thesis Sec. 5.3.1",
+              "'T2 and N_s are near zero' (line 1306), 'near zero' read as for T2: below 0.1 of its isometric value",
+              where="line 1306"),
+        Check("smallest release after which T2 is about zero, 0.2 ms steps [nm]", T2_ZERO_RELEASE,
+              _first_release_with_T2_about_zero, T2_ZERO_TOL, "abs", FHS_DATA,
+              "FHS's T2 falls to about zero near 13-14 nm (the feature's +/-0.5 nm); 'about zero' read as 0.1 T0",
+              known_failure=T2_ZERO_EARLY, kind="data", where="line 1306; data/ford1977_features.csv t2_zero_release"),
     ),
     # --- Fig. 5.2: time courses of 0.2 ms steps ---
     *on_figure("5.2",
