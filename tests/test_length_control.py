@@ -78,6 +78,10 @@ def test_a_release_that_reaches_the_floor_reaches_its_commanded_length(amplitude
     assert r.slack[end_of_ramp], "the fibre is still slack when the command stops"
     assert r.length[-1] == pytest.approx(amplitude, abs=LENGTH_TOL_NM)
     assert not r.slack[-1]
+    # the reported commanded length is the command while slack, and the length while taut
+    assert r.commanded_length[end_of_ramp] == pytest.approx(amplitude, abs=LENGTH_TOL_NM)
+    assert r.length[end_of_ramp] > amplitude + 0.1
+    assert np.all(r.commanded_length[~r.slack] == r.length[~r.slack])
 
 
 def test_a_shortening_ramp_that_starts_below_the_floor_is_slack_at_once():

@@ -15,6 +15,7 @@ def run_table(result) -> tuple[list[str], np.ndarray]:
         "N_s": result.N_s,
         "x_bar [nm]": result.x_bar,
         "length change [nm/half-sarcomere]": result.length,
+        "commanded length change [nm/half-sarcomere]": result.commanded_length,
         "velocity [um/s]": result.velocity,
         "theta_dot [rad/s]": result.theta_dot * PER_MS_TO_PER_S,
         "F [1/s]": result.F * PER_MS_TO_PER_S,

@@ -37,6 +37,7 @@ class SimulationResult:
     N_s: np.ndarray
     x_bar: np.ndarray  #: [nm]
     length: np.ndarray  #: half-sarcomere length change [nm]
+    commanded_length: np.ndarray  #: the length the command asks for [nm]: length minus the slack (= length when taut)
     velocity: np.ndarray  #: v_a [nm/ms], + = stretch
     tension: np.ndarray  #: external tension [pN]
     theta_dot: np.ndarray  #: [rad/ms]
@@ -123,7 +124,8 @@ def simulate(protocol: Protocol, params: ParameterSet = THESIS, rtol: float = RT
     at_bound = data[cc.ROW_D_BOUND] > 0.5
     # how long the regularisation governed x_bar: the intervals that start at a sample where D is at its bound
     stats["time_at_D_bound_ms"] = float(np.sum(np.diff(data[cc.ROW_T])[at_bound[:-1]]))
-    return SimulationResult(**columns, slack=data[cc.ROW_SLACK] > 0.5, at_D_bound=at_bound,
+    return SimulationResult(**columns, commanded_length=data[cc.ROW_LENGTH] - data[cc.ROW_SLACK_STATE],
+                            slack=data[cc.ROW_SLACK] > 0.5, at_D_bound=at_bound,
                             segment=data[cc.ROW_SEGMENT].astype(np.int64),
                             segments=tuple(segments), constants=c, params=params, protocol=protocol, stats=stats)
 
