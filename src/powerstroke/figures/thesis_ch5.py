@@ -80,6 +80,10 @@ def fig_5_1(p: ParameterSet) -> FigureData:
         _conditions("0.2 ms fifth-order length steps", p),
         (_ladder_panel((*_ladder_series(LADDER_NM, 0.2, p),
                         _t1_zero(0.2, "0.2 ms steps"), _t2_zero())),),
+        ("beyond about 8 nm every release leaves the fibre slack, shortening under the 1% floor until it has "
+         "caught up with the command, and ends in the same isotonic state; T2 is then about 0.1 T0 whatever the "
+         "release, so it reaches 'near zero' near 8 nm, not at Ford et al.'s 13-14 nm "
+         "(docs/thesis-decoding.md section 12)",),
     )
 
 
