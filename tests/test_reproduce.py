@@ -1,7 +1,8 @@
-"""`powerstroke reproduce`: all 19 figures, their CSVs and the report, whose pass/fail table is
+"""`powerstroke reproduce`: all 19 figures, their CSVs, checks.csv and the report, whose check table is
 the validation list's (the same `run_checks` the validation tests assert on)."""
 
 import csv
+import html
 import re
 
 import pytest
@@ -10,7 +11,8 @@ from powerstroke.cli import main
 from powerstroke.errors import NumericalError
 from powerstroke.figures import catalog
 from powerstroke.report import reproduce
-from powerstroke.report.html import status
+from powerstroke.report.checktable import COLUMNS, check_rows, status
+from powerstroke.report.html import IDENTITY_NOTE
 from powerstroke.validation import ALL_CHECKS, run_checks
 
 THESIS_FIGURES = [f"4.{i}" for i in range(2, 9)] + [f"5.{i}" for i in range(1, 13)]
@@ -39,18 +41,52 @@ def test_every_figure_is_written_with_its_csv(full_run):
     assert (out / "report.html").exists() and (out / "thesis-decoding.md").stat().st_size > 1000
 
 
-def test_report_table_is_the_validation_list(full_run):
-    """The report renders every check once, with the status `run_checks` gives it here."""
+@pytest.fixture(scope="module")
+def fresh(full_run):
+    """The checks run again here, independently of the report."""
+    return run_checks(checks=ALL_CHECKS)
+
+
+def test_report_table_is_the_validation_list(full_run, fresh):
+    """The report renders every check once, with the status `run_checks` gives it here; its summary
+    counts predictions and data apart from the consistency identities."""
     out, r = full_run
     assert [x.check.name for x in r.results] == [c.name for c in ALL_CHECKS]
-    fresh = {x.check.name: status(x) for x in run_checks(checks=ALL_CHECKS)}
-    assert {x.check.name: status(x) for x in r.results} == fresh
+    assert [status(x) for x in r.results] == [status(x) for x in fresh]
     text = (out / "report.html").read_text()
-    summary = re.search(r"<b>(\d+)</b> checks pass, <b>(\d+)</b> fail, <b>(\d+)</b> are known", text)
-    statuses = list(fresh.values())
-    assert tuple(map(int, summary.groups())) == (statuses.count("pass"), statuses.count("fail"), statuses.count("known"))
+    for label, keep in (("Predictions and data", lambda k: k != "identity"), ("Consistency identities", lambda k: k == "identity")):
+        numbers = re.search(label + r": <b>(\d+)</b> \w+ ?\w*, <b>(\d+)</b> fail, <b>(\d+)</b> are known failures", text)
+        statuses = [status(x) for x in fresh if keep(x.check.kind)]
+        assert tuple(map(int, numbers.groups())) == tuple(statuses.count(s) for s in ("pass", "fail", "known")), label
     for number in THESIS_FIGURES:
         assert f"id='fig{number}'" in text
+
+
+def test_identities_are_tabulated_apart(full_run):
+    """In every section, identities come after the note that they are not counted, predictions and data before it."""
+    out, r = full_run
+    sections = (out / "report.html").read_text().split("<h2 id=")[1:]
+    claims = {x.check.name: x.check.kind for x in r.results}
+    for section in sections:
+        split = section.find(IDENTITY_NOTE)
+        for name, kind in claims.items():
+            at = section.find(f"<td>{html.escape(name, quote=True)}</td>")
+            if at >= 0:
+                assert (kind == "identity") == (0 <= split < at), (name, kind)
+
+
+def test_checks_csv_is_the_same_table(full_run, fresh):
+    """checks.csv holds one row per check, equal to the rows made from run_checks' results here."""
+    out, _ = full_run
+    with open(out / "checks.csv", newline="") as fh:
+        reader = csv.DictReader(fh)
+        assert tuple(reader.fieldnames) == COLUMNS
+        written = list(reader)
+    expected = check_rows(fresh)
+    assert len(written) == len(expected) == len(ALL_CHECKS)
+    for got, want in zip(written, expected):
+        for key, value in want.items():
+            assert (float(got[key]) if isinstance(value, float) else got[key]) == value, (want["id"], key)
 
 
 def test_report_tabulates_the_re_identification(full_run):
@@ -68,7 +104,7 @@ def test_report_tabulates_the_re_identification(full_run):
 def test_a_figure_subset_and_bad_input(tmp_path, capsys):
     assert main(["reproduce", "--out", str(tmp_path / "a"), "--figure", "4.3"]) == 0
     assert sorted(p.name for p in (tmp_path / "a").iterdir()) == [
-        "fig_4_3.csv", "fig_4_3.png", "fig_4_3.svg", "fitting.md", "report.html", "thesis-decoding.md"]
+        "checks.csv", "fig_4_3.csv", "fig_4_3.png", "fig_4_3.svg", "fitting.md", "report.html", "thesis-decoding.md"]
     assert main(["reproduce", "--out", str(tmp_path / "b"), "--figure", "4.1"]) == 2
     err = capsys.readouterr().err.strip()
     assert err.count("\n") == 0 and "4.1" in err and "5.12" in err

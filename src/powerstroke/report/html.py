@@ -10,37 +10,44 @@ import base64
 import html
 from pathlib import Path
 
-from ..validation import CheckResult
+from .checktable import STATUS
 
-STATUS_TEXT = {"pass": "pass", "fail": "FAIL", "known": "known failure", "unexpected": "passes (marked known failure)"}
-
-
-def status(result: CheckResult) -> str:
-    """pass, fail, known (a documented non-reproduction that still fails) or unexpected (it now passes)."""
-    if result.check.known_failure:
-        return "unexpected" if result.passed else "known"
-    return "pass" if result.passed else "fail"
+STATUS_KEY = {word: key for key, word in STATUS.items()}  #: table word -> CSS class and count key
+IDENTITY_WHAT = "a definition, the thesis's own arithmetic from its parameters, or a value a parameter was set to meet"
+IDENTITY_NOTE = (f"Consistency identities ({IDENTITY_WHAT}): they check that powerstroke reads the thesis as it "
+                 "computed, and are not counted as reproduced.")
 
 
-def expected_text(check) -> str:
-    e, tol = check.expected, check.tolerance
+def expected_text(row: dict) -> str:
+    e, tol = row["reference"], row["tolerance"]
     return {"rel": f"{e:.4g} &plusmn; {100 * tol:.3g}%", "abs": f"{e:.4g} &plusmn; {tol:.3g}",
-            "max": f"&le; {e:.4g}", "min": f"&ge; {e:.4g}"}[check.compare]
+            "max": f"&le; {e:.4g}", "min": f"&ge; {e:.4g}"}[row["comparison"]]
 
 
 def _esc(text: str) -> str:
     return html.escape(str(text), quote=True)
 
 
-def _check_rows(results: list[CheckResult]) -> str:
-    rows = []
-    for r in results:
-        c, s = r.check, status(r)
-        why = c.reason + (f" <em>Known failure: {_esc(c.known_failure)}</em>" if c.known_failure else "")
-        rows.append(f"<tr class='{s}'><td>{_esc(c.name)}</td><td>{expected_text(c)}</td><td>{r.value:.5g}</td>"
-                    f"<td class='status'>{STATUS_TEXT[s]}</td><td>{_esc(c.source)}</td><td>{why}</td></tr>")
-    return ("<table class='checks'><tr><th>quantity</th><th>thesis or data</th><th>powerstroke</th><th>result</th>"
-            "<th>source</th><th>tolerance: reason</th></tr>" + "".join(rows) + "</table>")
+def _check_table(rows: list[dict]) -> str:
+    out = []
+    for row in rows:
+        key = STATUS_KEY[row["status"]]
+        why = _esc(row["reason"]) + (f" <em>Known failure: {_esc(row['known_failure'])}</em>" if row["known_failure"] else "")
+        out.append(f"<tr class='{key}'><td>{_esc(row['claim'])}</td><td>{_esc(row['where'])}</td>"
+                   f"<td>{expected_text(row)}</td><td>{row['model']:.5g}</td><td class='status'>{_esc(row['status'])}</td>"
+                   f"<td>{_esc(row['source'])}</td><td>{why}</td></tr>")
+    return ("<table class='checks'><tr><th>quantity</th><th>where</th><th>thesis or data</th><th>powerstroke</th>"
+            "<th>result</th><th>source</th><th>tolerance: reason</th></tr>" + "".join(out) + "</table>")
+
+
+def _check_tables(rows: list[dict]) -> str:
+    """Predictions and data first; consistency identities in their own table, said not to count."""
+    reproduced = [r for r in rows if r["kind"] != "identity"]
+    identities = [r for r in rows if r["kind"] == "identity"]
+    parts = [_check_table(reproduced)] if reproduced else []
+    if identities:
+        parts += [f"<p class='note'>{IDENTITY_NOTE}</p>", _check_table(identities)]
+    return "".join(parts) or "<p class='note'>No quantitative check belongs here.</p>"
 
 
 def fit_section(fits) -> str:
@@ -70,16 +77,20 @@ def fit_section(fits) -> str:
             "<th>deviation</th><th>not identifiable</th></tr>" + "".join(rows) + "</table>")
 
 
-def _counts(results: list[CheckResult]) -> dict[str, int]:
-    counts = dict.fromkeys(STATUS_TEXT, 0)
-    for r in results:
-        counts[status(r)] += 1
+def _counts(rows: list[dict]) -> dict[str, int]:
+    counts = dict.fromkeys(STATUS, 0)
+    for row in rows:
+        counts[STATUS_KEY[row["status"]]] += 1
     return counts
 
 
-def _summary_row(href: str, label: str, c: dict[str, int]) -> str:
-    return (f"<tr><td><a href='{href}'>{label}</a></td><td>{sum(c.values())}</td><td>{c['pass']}</td>"
+def _summary_row(label: str, c: dict[str, int]) -> str:
+    return (f"<tr><td>{label}</td><td>{sum(c.values())}</td><td>{c['pass']}</td>"
             f"<td>{c['fail']}</td><td>{c['known']}</td><td>{c['unexpected']}</td></tr>")
+
+
+SUMMARY_HEAD = ("<tr><th>{}</th><th>checks</th><th>pass</th><th>fail</th><th>known failure</th>"
+                "<th>unexpected pass</th></tr>")
 
 
 CSS = """
@@ -92,15 +103,19 @@ img { max-width: 100%; } .caption { font-style: italic; } .note { color: #555; f
 """
 
 
-def write_report(path: Path, figures, results: list[CheckResult], meta: dict[str, str], extra_sections=()) -> None:
-    """``figures``: FigureData in order, drawn beside ``path`` as <stem>.png/.svg/.csv."""
-    by_figure: dict[str, list[CheckResult]] = {}
-    for r in results:
-        by_figure.setdefault(r.check.figure, []).append(r)
-    total = _counts(results)
-    rows = [(f"#fig{fig.number}", f"Fig. {fig.number}", fig.number) for fig in figures]
-    rows.append(("#other", "values without a figure", ""))
-    summary_rows = [_summary_row(href, label, _counts(by_figure.get(key, []))) for href, label, key in rows]
+def write_report(path: Path, figures, rows: list[dict], meta: dict[str, str], extra_sections=()) -> None:
+    """``figures``: FigureData in order, drawn beside ``path`` as <stem>.png/.svg/.csv; ``rows``: checktable.check_rows."""
+    by_figure: dict[str, list[dict]] = {}
+    for row in rows:
+        by_figure.setdefault(row["figure"], []).append(row)
+    reproduced = _counts([r for r in rows if r["kind"] != "identity"])
+    identity = _counts([r for r in rows if r["kind"] == "identity"])
+    kind_rows = [_summary_row(kind, _counts([r for r in rows if r["kind"] == kind]))
+                 for kind in ("prediction", "data", "identity")]
+    figure_rows = [(f"#fig{fig.number}", f"Fig. {fig.number}", fig.number) for fig in figures]
+    figure_rows.append(("#other", "values without a figure", ""))
+    summary_rows = [_summary_row(f"<a href='{href}'>{label}</a>", _counts(by_figure.get(key, [])))
+                    for href, label, key in figure_rows]
     parts = [
         "<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'><title>powerstroke reproduction report</title>",
         f"<style>{CSS}</style></head><body>",
@@ -109,12 +124,16 @@ def write_report(path: Path, figures, results: list[CheckResult], meta: dict[str
         "<p>Every curve is computed from the model's equations and the identified parameters; nothing is tuned "
         "to a target. How the OCR'd thesis was read, and where powerstroke departs from it, is in the "
         "<a href='thesis-decoding.md'>decoding record</a>. The checks below are the same list the test suite "
-        "runs (<code>powerstroke.validation</code>).</p>",
+        "runs (<code>powerstroke.validation</code>), and the same rows as <a href='checks.csv'>checks.csv</a>.</p>",
         "<h2>Summary</h2>",
-        f"<p><b>{total['pass']}</b> checks pass, <b>{total['fail']}</b> fail, <b>{total['known']}</b> are known "
-        f"failures (documented non-reproductions), <b>{total['unexpected']}</b> known failures now pass.</p>",
-        "<table><tr><th>figure</th><th>checks</th><th>pass</th><th>fail</th><th>known failure</th>"
-        "<th>unexpected pass</th></tr>" + "".join(summary_rows) + "</table>",
+        f"<p>Predictions and data: <b>{reproduced['pass']}</b> checks pass, <b>{reproduced['fail']}</b> fail, "
+        f"<b>{reproduced['known']}</b> are known failures (documented non-reproductions), "
+        f"<b>{reproduced['unexpected']}</b> known failures now pass.</p>",
+        f"<p>Consistency identities: <b>{identity['pass']}</b> hold, <b>{identity['fail']}</b> fail, "
+        f"<b>{identity['known']}</b> are known failures, <b>{identity['unexpected']}</b> known failures now pass. "
+        f"They are not counted as reproduced: each is {IDENTITY_WHAT}.</p>",
+        "<table>" + SUMMARY_HEAD.format("kind") + "".join(kind_rows) + "</table>",
+        "<table>" + SUMMARY_HEAD.format("figure") + "".join(summary_rows) + "</table>",
         *extra_sections,
     ]
     for fig in figures:
@@ -126,8 +145,7 @@ def write_report(path: Path, figures, results: list[CheckResult], meta: dict[str
             *(f"<p class='note'>Note: {_esc(n)}</p>" for n in fig.notes),
             f"<img alt='Fig. {fig.number}' src='data:image/png;base64,{base64.b64encode(png).decode()}'>",
             f"<p><a href='{fig.stem}.svg'>SVG</a> &middot; <a href='{fig.stem}.csv'>CSV of the plotted data</a></p>",
-            _check_rows(by_figure[fig.number]) if fig.number in by_figure else
-            "<p class='note'>No quantitative check belongs to this figure.</p>",
+            _check_tables(by_figure.get(fig.number, [])),
         ]
-    parts += ["<h2 id='other'>Values without a figure</h2>", _check_rows(by_figure.get("", [])), "</body></html>"]
+    parts += ["<h2 id='other'>Values without a figure</h2>", _check_tables(by_figure.get("", [])), "</body></html>"]
     path.write_text("\n".join(parts))

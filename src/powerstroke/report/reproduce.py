@@ -1,4 +1,4 @@
-"""``powerstroke reproduce``: every figure of chapters 4 and 5, the checks, and the HTML report.
+"""``powerstroke reproduce``: every figure of chapters 4 and 5, the checks (checks.csv), and the HTML report.
 
 Everything is computed first and written last, into a temporary folder beside the target
 that is then moved into place file by file: a run that fails writes nothing, and files in the
@@ -19,9 +19,11 @@ from ..figures.catalog import FIGURES
 from ..figures.data import FigureData, draw, write_csv
 from ..parameters import THESIS, ParameterSet
 from ..validation import ALL_CHECKS, CheckResult, run_checks
-from .html import fit_section, status, write_report
+from .checktable import check_rows, status, write_checks_csv
+from .html import fit_section, write_report
 
 REPORT = "report.html"
+CHECK_TABLE = "checks.csv"
 RECORDS = ("thesis-decoding.md", "fitting.md")  #: copied beside the report (symlinks into docs/)
 #: too slow for the report's time budget (about 12 s): recorded in the decoding record instead
 NOT_RERUN = {"length-steps": "not rerun here (about 12 s of simulations): run `powerstroke fit length-steps`; "
@@ -49,7 +51,7 @@ def _select(numbers) -> list[str]:
 
 
 def reproduce(out_dir: Path, params: ParameterSet = THESIS, figures=None, progress=None) -> Reproduction:
-    """Draw the selected figures (default: all 19), run their checks, write the report into ``out_dir``."""
+    """Draw the selected figures (default: all 19), run their checks, write checks.csv and the report into ``out_dir``."""
     out_dir = Path(out_dir)
     if out_dir.exists() and not out_dir.is_dir():
         raise InputError(f"--out {out_dir} exists and is not a directory")
@@ -83,7 +85,9 @@ def reproduce(out_dir: Path, params: ParameterSet = THESIS, figures=None, progre
         for record in RECORDS:
             (staging / record).write_text(resources.files(__package__).joinpath(record).read_text())
         meta["computed in"] = f"{time.perf_counter() - start:.1f} s (figures, checks and fits, before writing)"
-        write_report(staging / REPORT, built, results, meta, [fit_section(fits)] if fits else [])
+        rows = check_rows(results)  # one table for both writers
+        write_checks_csv(staging / CHECK_TABLE, rows)
+        write_report(staging / REPORT, built, rows, meta, [fit_section(fits)] if fits else [])
         out_dir.mkdir(exist_ok=True)
         written = []
         for item in sorted(staging.iterdir()):
