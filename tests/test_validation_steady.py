@@ -23,3 +23,29 @@ def test_checks_can_fail():
     wrong = replace(STEADY_CHECKS[0], expected=STEADY_CHECKS[0].expected * 1.5)
     (result,) = run_checks(checks=[wrong])
     assert not result.passed
+
+
+def test_check_ids_are_unique_over_all_checks():
+    from powerstroke.validation import ALL_CHECKS
+
+    ids = [c.id for c in ALL_CHECKS]
+    assert len(ids) == len(set(ids)), sorted({i for i in ids if ids.count(i) > 1})
+
+
+@pytest.mark.parametrize("check", STEADY_CHECKS, ids=lambda c: c.id)
+def test_steady_check_says_what_and_where(check):
+    """Each chapter-4 check has a kind, the seed line or equation of its claim, a source and a reason."""
+    from powerstroke.validation.checks import KINDS
+
+    assert check.kind in KINDS and check.where.strip() and check.source.strip() and check.reason.strip()
+    assert check.where.startswith(("line", "Eq.")), check.where
+
+
+@pytest.mark.parametrize("printed, half", [("0.6", 0.05), ("185", 0.5), ("40", 0.5), ("0.12895", 5e-6), ("1.0", 0.05),
+                                           ("-17.77", 0.005)])
+def test_half_unit_of_a_printed_number(printed, half):
+    """The precision rule of the checks: half a unit in the last printed digit."""
+    from powerstroke.validation.checks import half_unit, half_units
+
+    assert half_unit(printed) == pytest.approx(half, rel=1e-12)
+    assert half_units(printed, printed) == pytest.approx(2 * half / abs(float(printed)), rel=1e-12)
