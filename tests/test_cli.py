@@ -17,7 +17,10 @@ def test_steady_csv_columns_and_rows(tmp_path):
     for column in ("velocity [um/s]", "tension [pN]", "N_s", "x_bar [nm]", "energy_rate [pN*nm/ms]",
                    "F [1/s]", "G [1/s]", "T_am [ms]", "N_am"):
         assert column in rows[0]
-    assert float(rows[1]["tension [T0]"]) == pytest.approx(1.015, abs=0.01)  # isometric, see validation
+    for row in rows:  # the [T0] column is the [pN] one over the thesis's T0 = 449.7 pN (6 digits written)
+        assert float(row["tension [T0]"]) == pytest.approx(float(row["tension [pN]"]) / 449.7, rel=1e-5)
+    tension = [float(row["tension [T0]"]) for row in rows]
+    assert tension[0] < tension[1] < tension[2]  # force falls in shortening, rises in stretch (Hill 1938, Katz 1939)
 
 
 def test_out_folder_gets_table_and_figure(tmp_path):

@@ -7,6 +7,7 @@ from powerstroke import THESIS, InputError, isometric_constants, steady_state
 from powerstroke.fitting import identify_delta_d
 from powerstroke.model.activation import atp_factor, calcium_factor, overlap_bridges
 from powerstroke.model.rates import reference_rates
+from powerstroke.validation.checks import FIT_VS_CYCLE, half_unit
 
 
 def test_explicit_rates_at_zero_velocity_are_one_over_A12_and_A15():
@@ -42,13 +43,14 @@ def test_N_s_stays_within_zero_and_Z():
 
 def test_delta_d_is_the_identified_value():
     """The stored Delta-d is the one identified from Sec. 4.5.3 (to its printed 3 digits)."""
-    assert THESIS.delta_d == pytest.approx(identify_delta_d(THESIS), rel=2e-3)
+    assert THESIS.delta_d == pytest.approx(identify_delta_d(THESIS), abs=half_unit("4.37"))
 
 
 def test_energy_rate_matches_eq_4_35_in_shortening():
-    """Eq. 4.26 (cycle) and Eq. 4.35 (e N_s G) are the same rate where G = 1/T_am_s (Sec. 4.4)."""
-    s = steady_state(np.linspace(-0.4, -0.01, 40) * THESIS.V_m)
-    assert np.allclose(s.energy_rate, s.energy_rate_fg, rtol=0.05)
+    """Eq. 4.26 (cycle) and Eq. 4.35 (e N_s G) are the same rate where G = 1/T_am_s (Sec. 4.4): over all
+    shortening, to the rounding of the printed numbers behind the cycle and the fitted rates (as Fig. 4.8's checks)."""
+    s = steady_state(np.linspace(-1.0, 0.0, 201) * THESIS.V_m)
+    assert np.allclose(s.energy_rate, s.energy_rate_fg, rtol=FIT_VS_CYCLE, atol=0)
 
 
 def test_viscous_term_is_below_one_percent_of_T0_at_V_m():
@@ -71,11 +73,3 @@ def test_bad_conditions_are_refused(kwargs, fragment):
     with pytest.raises(InputError) as err:
         steady_state(**kwargs)
     assert fragment in str(err.value)
-
-
-def test_cycle_rates_agree_with_the_explicit_fits_in_shortening():
-    """Eqs. 4.43-4.44 are fits to the cycle's F and G (Fig. 4.8). Over 0.05-0.4 V_m the measured
-    gaps are 0.2% (G) and 5.2% (F); the bounds leave room for rounding of the printed constants."""
-    s = steady_state(np.linspace(-0.4, -0.05, 36) * THESIS.V_m)
-    assert np.max(np.abs(s.G / s.G_cycle - 1)) < 0.01
-    assert np.max(np.abs(s.F / s.F_cycle - 1)) < 0.07
