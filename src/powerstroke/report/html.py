@@ -20,7 +20,7 @@ IDENTITY_NOTE = (f"Consistency identities ({IDENTITY_WHAT}): they check that pow
 
 def expected_text(row: dict) -> str:
     e, tol = row["reference"], row["tolerance"]
-    return {"rel": f"{e:.4g} &plusmn; {100 * tol:.3g}%", "abs": f"{e:.4g} &plusmn; {tol:.3g}",
+    return {"rel": f"{e:.6g} &plusmn; {100 * tol:.3g}%", "abs": f"{e:.6g} &plusmn; {tol:.3g}",
             "max": f"&le; {e:.4g}", "min": f"&ge; {e:.4g}"}[row["comparison"]]
 
 
