@@ -170,8 +170,10 @@ def _run_reproduce(args) -> int:
     if show:
         print(file=sys.stderr)
     print(f"wrote {len(r.written)} files to {args.out} in {r.seconds:.1f} s; open {args.out / 'report.html'}")
-    print(f"checks: {r.count('pass')} pass, {r.count('fail')} fail, {r.count('known')} known failures, "
-          f"{r.count('unexpected')} known failures now pass")
+    for label, kinds in (("predictions and data", ("prediction", "data")),
+                         ("consistency identities (not counted as reproduced)", ("identity",))):
+        print(f"{label}: {r.count('pass', kinds)} pass, {r.count('fail', kinds)} fail, "
+              f"{r.count('known', kinds)} known failures, {r.count('unexpected', kinds)} known failures now pass")
     return 0 if r.count("fail") == 0 else 1
 
 

@@ -37,8 +37,9 @@ class Reproduction:
     written: tuple[Path, ...]
     seconds: float
 
-    def count(self, which: str) -> int:
-        return sum(status(r) == which for r in self.results)
+    def count(self, which: str, kinds=("prediction", "data", "identity")) -> int:
+        """Checks with status ``which`` among those of the given kinds (validation.checks.KINDS)."""
+        return sum(status(r) == which for r in self.results if r.check.kind in kinds)
 
 
 def _select(numbers) -> list[str]:
