@@ -120,7 +120,25 @@ def isovelocity(velocity_um_s: float, duration_ms: float, params: ParameterSet =
                              temperature_C=params.temperature_ref), params)
 
 
-@lru_cache(maxsize=16)
+ACTIVATION_ONSET_MS = 1e-3  #: activate step before a ramp: negligible against any rise time (ms)
+
+
+@lru_cache(maxsize=32)
+def activation(duration_ms: float, velocity_um_s: float = 0.0, temperature_C: float | None = None,
+               params: ParameterSet = THESIS) -> SimulationResult:
+    """Activation from rest (N_s = 0, x_bar = 0), at fixed length or during an isovelocity ramp
+    that starts with it (Sec. 5.2: "the rise time increased with shortening velocity").
+
+    The ramp follows an activate step of ACTIVATION_ONSET_MS, so that the protocol needs no
+    kind of its own.
+    """
+    temperature = params.temperature_ref if temperature_C is None else temperature_C
+    _check_temperature(temperature)
+    steps = ((Activate(duration_ms),) if velocity_um_s == 0.0 else
+             (Activate(ACTIVATION_ONSET_MS), Ramp(velocity_um_s, duration_ms - ACTIVATION_ONSET_MS)))
+    return simulate(Protocol(steps=steps, temperature_C=temperature), params)
+
+
 def tetanus(duration_ms: float, params: ParameterSet = THESIS) -> SimulationResult:
     """Activation from rest at fixed length (Sec. 5.2)."""
-    return simulate(Protocol(steps=(Activate(duration_ms),), temperature_C=params.temperature_ref), params)
+    return activation(float(duration_ms), params=params)
