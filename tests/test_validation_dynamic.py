@@ -41,3 +41,17 @@ def test_t2_of_large_releases_is_bounded_by_activation_from_rest():
     assert bound > 0.1
     d, _ = length_step(-13.5, 0.2)
     assert d["T2"] >= bound  # the floor keeps N_s higher than the all-detached bound, never lower
+
+
+def test_the_eq_5_5_check_can_see_eq_5_5():
+    """The check "load ramps of Fig. 5.9 the fibre holds" fails without Eq. 5.5's reduction of G.
+
+    A90 = A91 = 0 leaves the factor 1 + [bracket]^2 in G's denominator instead of 1 + e^17
+    [bracket]^2, with the bracket (rad/ms^2 * rad/ms) far below 1: the reduction is gone. The
+    tetanus rise time cannot tell the two apart (231 against 233.5 ms), this check can.
+    """
+    from powerstroke import THESIS
+    from powerstroke.validation.dynamic import FIG_5_9_LOADS, _held_fig_5_9_loads
+
+    assert _held_fig_5_9_loads(THESIS) == len(FIG_5_9_LOADS)
+    assert _held_fig_5_9_loads(THESIS.replace(A90=0.0, A91=0.0)) < len(FIG_5_9_LOADS)
