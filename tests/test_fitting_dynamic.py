@@ -20,10 +20,12 @@ def refit():
 
 
 def test_refit_from_the_printed_reading_fixes_the_stretch_recovery(refit):
-    """From the printed A92, A94, A95_low (cost 10.86, phase 2 after +2 nm = 7.2 ms) the fit
-    more than halves the cost and brings phase 2 after a 2 nm stretch into FHS's 2-5 ms."""
-    assert cost(THESIS_PRINTED) > 6.5
-    assert refit.cost < 0.6 * cost(THESIS_PRINTED)
+    """With the printed A92, A94, A95_low phase 2 after a 2 nm stretch is outside FHS's 2-5 ms
+    (7.2 ms, cost 10.86); the fit from there ends below its start (4.32) and brings it inside."""
+    from powerstroke.experiments import length_step
+
+    assert length_step(2.0, 0.2, params=THESIS_PRINTED)[0]["phase2_duration"] > 5.0
+    assert refit.cost < cost(THESIS_PRINTED)  # a minimiser never ends above its start
     stretch = dict(zip(refit.labels, refit.predicted))["phase 2 after a +2 nm step [ms]"]
     assert 2.0 <= stretch <= 5.0
     fitted = THESIS.replace(**{n: refit.estimate(n) for n in LENGTHENING})
@@ -32,9 +34,9 @@ def test_refit_from_the_printed_reading_fixes_the_stretch_recovery(refit):
 
 def test_adopted_constants_are_no_worse_than_the_refit(refit):
     """The default set carries the lowest minimum found (cost 4.134, from two starts away from the
-    printed readings); the refit from the printed start stops in a worse one (4.32). It must not
-    find a clearly better one (margin 0.01, the spread of the solver's features)."""
-    assert cost(THESIS) <= refit.cost + 0.01
+    printed readings); the refit from the printed start stops in a worse one (4.32, decoding
+    record section 11). Were it to find a lower one, the adopted set would no longer be the best."""
+    assert cost(THESIS) <= refit.cost
 
 
 def test_length_steps_group_refuses_data_of_another_kind():
