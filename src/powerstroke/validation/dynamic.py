@@ -363,7 +363,9 @@ def _inertial_torque(p):
     return PRINTED_INERTIA * _angular_acceleration(p)
 
 
-T1_ZERO = "'about 6 nm' (0.2 ms) and 'about 4 nm' (0.1 ms): one unit of the last digit, as the data file has it"
+T1_ZERO = "'about 4 nm' (FHS abstract): one unit of the last digit, as the data file has it"
+T1_ZERO_6 = ("'about 6 nm' in the data file: one unit of the last digit; line 1200 prints a bare '6 nm', which "
+             "would give half a unit (5.5-6.5 nm) and fail at 6.55")
 T1_ZERO_02, T1_TOL_02, _ = fhs_feature("t1_zero_release", 0.2)
 T1_ZERO_01, T1_TOL_01, _ = fhs_feature("t1_zero_release", 0.1)
 T2_ZERO_RELEASE = fhs_feature("t2_zero_release", 0.2)[0]
@@ -484,7 +486,7 @@ DYNAMIC_CHECKS: tuple[Check, ...] = (
     # --- Fig. 5.1: T1 and T2 for 0.2 ms steps ---
     *on_figure("5.1",
         Check("release at which T1 reaches zero, 0.2 ms steps [nm]", T1_ZERO_02, lambda p: floor_intercept(0.2, p),
-              T1_TOL_02, "abs", FHS_DATA, T1_ZERO + FITTED_02, kind="identity",
+              T1_TOL_02, "abs", FHS_DATA, T1_ZERO_6 + FITTED_02, kind="identity",
               where="line 1200; ford1977_features.csv t1_zero_release 0.2"),
         Check("max over |step| <= 2 nm of |T2 - T0| / |T1 - T0|, 0.2 ms <=", 0.5, _T2_over_T1_change, 0, "max", FHS,
               "T2 'much less dependent on the size of the length change than T1' (the thesis on FHS, line 639) and "
