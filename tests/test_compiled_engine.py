@@ -14,7 +14,7 @@ import sys
 import numpy as np
 import pytest
 
-from powerstroke import THESIS, NumericalError
+from powerstroke import NumericalError
 from powerstroke.protocols import protocol_from_dict
 from powerstroke.simulation import compiled, run, simulate
 
