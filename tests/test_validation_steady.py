@@ -6,7 +6,7 @@ that the reproduction report and this suite cannot disagree.
 
 import pytest
 
-from powerstroke.validation import STEADY_CHECKS, run_checks
+from powerstroke.validation import ALL_CHECKS, STEADY_CHECKS, run_checks
 
 from helpers import assert_check_passes, check_param
 
@@ -26,19 +26,19 @@ def test_checks_can_fail():
 
 
 def test_check_ids_are_unique_over_all_checks():
-    from powerstroke.validation import ALL_CHECKS
 
     ids = [c.id for c in ALL_CHECKS]
     assert len(ids) == len(set(ids)), sorted({i for i in ids if ids.count(i) > 1})
 
 
-@pytest.mark.parametrize("check", STEADY_CHECKS, ids=lambda c: c.id)
-def test_steady_check_says_what_and_where(check):
-    """Each chapter-4 check has a kind, the seed line or equation of its claim, a source and a reason."""
+@pytest.mark.parametrize("check", ALL_CHECKS, ids=lambda c: c.id)
+def test_check_says_what_and_where(check):
+    """Each check of chapters 4 and 5 has a kind, where its claim is (a seed line, an equation or a
+    row of a data file), a source and a reason."""
     from powerstroke.validation.checks import KINDS
 
     assert check.kind in KINDS and check.where.strip() and check.source.strip() and check.reason.strip()
-    assert check.where.startswith(("line", "Eq.")), check.where
+    assert check.where.startswith(("line", "Eq.", "ford1977_features.csv")), check.where
 
 
 @pytest.mark.parametrize("printed, half", [("0.6", 0.05), ("185", 0.5), ("40", 0.5), ("0.12895", 5e-6), ("1.0", 0.05),

@@ -492,7 +492,7 @@ DYNAMIC_CHECKS: tuple[Check, ...] = (
               kind="identity", where="line 1218"),
         Check("x_bar goes from 0 to x_bar_0 after activation [ms]", 3.0, _tetanus_x_bar_time, 1.0, "abs",
               "thesis Sec. 5.3.1", "'about 3 ms' while N_s takes about 200 ms; 'about' read as +/- 1 ms",
-              known_failure=CLIMB),
+              known_failure=CLIMB, where="line 1278"),
         Check("N_s settles within 2% of N_s0 after activation from rest [ms]", 200.0, _N_s_settle_after_activation(),
               100.0, "abs", "thesis Sec. 5.3.1",
               "'about 200 ms': one unit of its one figure; the same run as the x_bar climb (x_bar 'from zero'); "
