@@ -38,7 +38,7 @@ class Reproduction:
     seconds: float
 
     def count(self, which: str, kinds=("prediction", "data", "identity")) -> int:
-        """Checks with status ``which`` among those of the given kinds (validation.checks.KINDS)."""
+        """Checks with status ``which`` among those of the given kinds (validation.check.KINDS)."""
         return sum(status(r) == which for r in self.results if r.check.kind in kinds)
 
 

@@ -30,7 +30,7 @@ from ..model.steady import steady_state
 from ..parameters import THESIS, ParameterSet
 from ..simulation.run import initial_state
 from ..simulation.system import N_S
-from .checks import Check, on_figure
+from .check import Check, on_figure
 
 FHS = "Ford, Huxley & Simmons 1977"
 SMALL_STEPS_NM = (-2.0, -1.0, 1.0, 2.0)
