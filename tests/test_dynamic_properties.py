@@ -4,8 +4,10 @@ Loads are drawn up to 1.3 times the fibre's own tetanic force at the drawn pCa, 
 length. A load the fibre cannot hold at that moment (heavier, applied fast to a short light
 fibre, or right after a short activation) pulls x_bar past the highest steady extension, where
 F of Eq. 4.45 is extrapolated beyond V_m and falls to zero, and the fibre is pulled apart (no
-passive element holds it). powerstroke stops such a run with a one-line NumericalError; that is
-the only refusal this test accepts (docs/thesis-decoding.md section 8).
+passive element holds it). powerstroke stops such a run with a one-line NumericalError. A fast
+stretch can carry x_bar to the pole of Eq. 5.10 beyond the yield, where the model is not
+defined: an OutsideModelError. These are the only refusals this test accepts (docs/thesis-decoding.md
+sections 8 and 14).
 """
 
 import numpy as np
@@ -14,6 +16,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from powerstroke import NumericalError, THESIS, steady_state
+from powerstroke.errors import OutsideModelError
 from powerstroke.protocols import protocol_from_dict
 from powerstroke.simulation import simulate
 
@@ -53,9 +56,11 @@ def test_any_valid_protocol_gives_a_finite_physical_result(data):
     try:
         r = simulate(protocol_from_dict(data))
     except NumericalError as err:
-        # The one refusal allowed: a load the fibre cannot hold at that moment (for instance right
-        # after a short activation) pulls it past its yield. It must say so, in one line.
-        assert "exceeds what it can hold" in str(err) and "\n" not in str(err)
+        # The two refusals allowed, each in one line: a load the fibre cannot hold at that moment (for
+        # instance right after a short activation) pulls it past its yield; a fast stretch carries
+        # x_bar to Eq. 5.10's pole (OutsideModelError, model.transient.eq_5_10_pole).
+        message = str(err)
+        assert ("exceeds what it can hold" in message or isinstance(err, OutsideModelError)) and "\n" not in message
         return
     for name in ("tension", "N_s", "x_bar", "velocity", "F", "G", "length"):
         assert np.all(np.isfinite(getattr(r, name))), name

@@ -17,6 +17,8 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from powerstroke import THESIS
+from powerstroke.analysis.transients import X_BAR_RETURN_NM
 from powerstroke.protocols import load_protocol
 from powerstroke.protocols.schema import Activate, Hold, LengthStep, LengthTrace, LoadClamp, Protocol, Ramp
 from powerstroke.simulation import simulate
@@ -131,3 +133,56 @@ def _trace(pieces):
 def test_any_sequence_of_length_commands_ends_where_commanded(steps, atp, pca):
     protocol = Protocol(steps=(Activate(50.0), *steps, Hold(30.0)), atp_mM=atp, pca=pca)
     assert_length_control_holds(protocol)
+
+
+def test_the_pole_of_eq_5_10_is_where_theta_dot_meets_minus_a96():
+    """eq_5_10_pole against its definition: there the reference model's theta_dot (Eqs. 4.42 and
+    the yield extension of v*) equals -A96_high, the zero of Eq. 5.10's denominator."""
+    from powerstroke._jit import python_function
+    from powerstroke.model.transient import build_constants, eq_5_10_pole, steady_velocity, theta_ss
+
+    for temperature in (1.0, 8.1):
+        c = build_constants(THESIS, temperature_C=temperature)
+        x_ref = eq_5_10_pole(c) / c.x_scale
+        v, _ = python_function(steady_velocity)(x_ref, c)
+        assert python_function(theta_ss)(v, c) == pytest.approx(-c.A96_high, rel=1e-9)
+        assert x_ref > c.x_peak  # beyond the highest steady extension: no steady state there
+
+
+def test_beyond_the_pole_the_equations_hold_x_bar_with_no_bridge_reattaching():
+    """The "cliff" of the issue is the model's, not the integrator's: just past the pole, with the
+    fibre held (v_a = 0), Eq. 5.6 leaves x_bar all but still and F is 0, so N_s cannot regrow."""
+    from powerstroke._jit import python_function
+    from powerstroke.model.transient import build_constants, derivatives, eq_5_10_pole
+
+    c = build_constants(THESIS)
+    r = python_function(derivatives)(eq_5_10_pole(c) + 0.05, 1.0, 0.0, c)
+    assert r.F == 0.0
+    assert abs(r.x_dot) < 1e-3  # nm/ms: against about 30 nm/ms just below the yield (12 nm)
+
+
+def test_a_stretch_to_the_pole_is_refused_in_one_line():
+    """300 ms of tetanus, a 10 nm stretch at 50 um/s, a hold: once frozen the fibre never recovered
+    (tension 0 for good). It is refused; the same stretch at 20 um/s stays below the pole and recovers."""
+    from powerstroke.errors import OutsideModelError
+
+    with pytest.raises(OutsideModelError) as err:
+        simulate(Protocol(steps=(Activate(300.0), Ramp(50.0, 0.2), Hold(50.0))))
+    assert "\n" not in str(err.value) and "Eq. 5.10" in str(err.value)
+    r = simulate(Protocol(steps=(Activate(300.0), Ramp(20.0, 0.5), Hold(50.0))))
+    # at fixed length x_bar_0 is the only steady extension (v* = 0), and N_s regrows toward Eq. 4.4's value
+    assert abs(r.x_bar[-1] - r.x_bar_0) < X_BAR_RETURN_NM
+    late = r.t > r.t[-1] - 10.0
+    assert np.all(np.diff(r.N_s[late]) > 0)
+
+
+def test_a_ladder_can_leave_out_the_steps_the_model_cannot_describe():
+    """0.01 ms stretches of 3.5 nm or more come to rest beyond the pole (the figures leave them out
+    and say so); +3 nm, the largest of the thesis's Fig. 5.6, does not."""
+    from powerstroke.errors import OutsideModelError
+    from powerstroke.experiments import step_ladder
+
+    _, rows = step_ladder([3.0, 3.5], 0.01, skip_outside_model=True)
+    assert list(rows[:, 0]) == [3.0]
+    with pytest.raises(OutsideModelError):
+        step_ladder([3.5], 0.01)

@@ -141,7 +141,11 @@ LOAD = dict(kind='"load_clamp"', load="0.8", duration='"200 ms"')
         (_step(**LOAD | {"load": "-0.1"}), "step[2].load", "outside the allowed range [0, 2]"),
         (_step(**LOAD | {"mass": '"heavy"'}), "step[2].mass", "cannot read"),
         (_step(**LOAD | {"muscle_length": "10"}), "step[2].muscle_length", "a unit is required"),
-        (_step(kind='"ramp"', velocity='"60 um/s"', duration='"1 ms"'), "step[2].velocity", "outside the allowed range"),
+        (_step(kind='"ramp"', velocity='"1001 um/s"', duration='"1 ms"'), "step[2].velocity",
+         "outside the allowed range [-1000, 1000]"),
+        # one speed limit for every length command: a 6 nm quintic in 0.01 ms peaks at 1125 um/s
+        (_step(**{**RELEASE, "amplitude": '"6 nm"', "duration": '"0.01 ms"'}), "step[2]",
+         "peaks at 1125 um/s per half-sarcomere is faster than 1000 um/s, the limit of every length command"),
         ('[[step]]\nkind = "jump"\n', "step[1].kind", "'jump' is not a step kind; allowed: activate"),
         ('[protocol]\nname = "no steps"\n', "step", "at least one [[step]] table is required"),
         ('[step]\nkind = "activate"\nduration = "1 ms"\n', "step", "at least one [[step]] table is required"),
@@ -182,6 +186,9 @@ TRACE_TOML = ACTIVATE + '\n[[step]]\nkind = "length_trace"\nfile = "trace.csv"\n
         ("time [ms],length [nm]\n0,0\n1,abc\n", "every time and length must be a number"),
         ("time [ms],length [nm]\n0,0\n1\n", "every time and length must be a number"),
         ("time [ms],length [nm]\n0,0\n1,250\n", "beyond +/-200 nm"),
+        # the speed limit of every length command: 20 nm in 0.01 ms is 2000 um/s
+        ("time [ms],length [nm]\n0,0\n1,1\n1.01,21\n2,21\n",
+         "from 1 to 1.01 ms the trace moves at 2000 um/s per half-sarcomere is faster than 1000 um/s"),
     ],
 )
 def test_bad_trace_csv_is_refused_naming_the_step_key_and_the_csv(tmp_path, csv_text, fragment):

@@ -15,3 +15,8 @@ class InputError(PowerstrokeError, ValueError):
 
 class NumericalError(PowerstrokeError, ArithmeticError):
     """The model produced NaN or infinity, or a solver failed. Never returned silently."""
+
+
+class OutsideModelError(NumericalError):
+    """The protocol drives the model where its equations are not defined (Eq. 5.10's pole beyond
+    the fibre's yield): refused rather than integrated into a meaningless result."""

@@ -14,9 +14,10 @@ import numpy as np
 from scipy.optimize import brentq
 
 from .analysis.transients import t1_t2
-from .errors import InputError, NumericalError
+from .errors import InputError, NumericalError, OutsideModelError
 from .parameters import THESIS, ParameterSet
-from .protocols.loader import HALF_SARCOMERE_NM, LENGTH_STEP_DURATION_MS, MAX_STEP_AMPLITUDE_NM
+from .protocols.limits import length_step_problem
+from .protocols.loader import HALF_SARCOMERE_NM
 from .protocols.schema import Activate, Hold, LengthStep, LoadClamp, Protocol, Ramp
 from .simulation import simulate
 from .simulation.run import SimulationResult
@@ -40,13 +41,11 @@ def length_step(amplitude_nm: float, duration_ms: float, recovery_ms: float = 40
 
     T1 and T2 are relative to the isometric tension at the run's temperature.
     """
-    lo, hi = LENGTH_STEP_DURATION_MS
-    if not lo <= duration_ms <= hi:
-        raise InputError(f"--duration {duration_ms:g} ms is outside the allowed range [{lo:g}, {hi:g}] ms")
+    problem = length_step_problem(amplitude_nm, duration_ms)
+    if problem:
+        raise InputError(f"length step: {problem}")
     if recovery_ms <= 0:
         raise InputError(f"--recovery must be positive, got {recovery_ms:g} ms")
-    if amplitude_nm == 0 or abs(amplitude_nm) > MAX_STEP_AMPLITUDE_NM:
-        raise InputError(f"--amplitude {amplitude_nm:g} nm: allowed are non-zero steps up to {MAX_STEP_AMPLITUDE_NM:g} nm")
     temperature = params.temperature_ref if temperature_C is None else temperature_C
     _check_temperature(temperature)
     protocol = Protocol(steps=(Hold(HOLD_BEFORE_MS), LengthStep(amplitude_nm, duration_ms, recovery_ms)),
@@ -59,11 +58,21 @@ def length_step(amplitude_nm: float, duration_ms: float, recovery_ms: float = 40
 
 
 def step_ladder(amplitudes_nm, duration_ms: float, recovery_ms: float = 40.0, temperature_C: float | None = None,
-                params: ParameterSet = THESIS, engine: str = "compiled") -> tuple[list[str], np.ndarray]:
-    """T1, T2 and phase-2 duration for each step amplitude (Sec. 5.2 definitions), one row per step."""
+                params: ParameterSet = THESIS, engine: str = "compiled",
+                skip_outside_model: bool = False) -> tuple[list[str], np.ndarray]:
+    """T1, T2 and phase-2 duration for each step amplitude (Sec. 5.2 definitions), one row per step.
+
+    ``skip_outside_model``: leave out the steps that carry the model outside its domain
+    (OutsideModelError: a fast stretch to Eq. 5.10's pole) instead of raising; the caller says so.
+    """
     rows = []
     for amplitude in amplitudes_nm:
-        d, r = length_step(float(amplitude), float(duration_ms), float(recovery_ms), temperature_C, params, engine)
+        try:
+            d, r = length_step(float(amplitude), float(duration_ms), float(recovery_ms), temperature_C, params, engine)
+        except OutsideModelError:
+            if skip_outside_model:
+                continue
+            raise
         rows.append([amplitude, duration_ms, d["T1"], d["T2"], d["phase2_duration"], float(r.stats["slack_entries"] > 0)])
     columns = ["amplitude [nm]", "duration [ms]", "T1/T0", "T2/T0", "phase 2 [ms]", "reached floor"]
     return columns, np.array(rows)

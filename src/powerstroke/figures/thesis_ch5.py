@@ -29,7 +29,13 @@ def _conditions(what: str, p: ParameterSet) -> str:
 
 
 def _ladder_series(amplitudes, duration, p, temperature=None, line="thin", tag=""):
-    _, rows = step_ladder(amplitudes, duration, temperature_C=temperature, params=p)
+    """T1 and T2 against amplitude; steps the model cannot describe (OutsideModelError) are not drawn,
+    and the legend names them."""
+    _, rows = step_ladder(amplitudes, duration, temperature_C=temperature, params=p, skip_outside_model=True)
+    left_out = [a for a in amplitudes if a not in rows[:, 0]]
+    if left_out:
+        tag += (f" ({', '.join(f'{a:+g}' for a in left_out)} nm not drawn: the stretch reaches Eq. 5.10's pole, "
+                f"outside the model)")
     return (Series(f"T1{tag}", rows[:, 0], rows[:, 2], line, "k"),
             Series(f"T2{tag}", rows[:, 0], rows[:, 3], line, "tab:blue"))
 

@@ -48,7 +48,7 @@ import numpy as np
 import pint
 
 from ..errors import InputError
-from ..protocols.loader import LENGTH_STEP_DURATION_MS, MAX_STEP_AMPLITUDE_NM
+from ..protocols.limits import LENGTH_STEP_DURATION_MS, MAX_STEP_AMPLITUDE_NM, length_step_problem
 from ..units import registry
 
 MIN_POINTS = 3  #: fewest data rows a file may hold (a curve needs at least three points)
@@ -180,6 +180,9 @@ def _check_steps(data: LengthStepData) -> None:
         if not lo <= d <= hi:
             raise InputError(f"{data.point(i)}, column {data.columns['duration']!r}: {d:g} ms is outside the "
                              f"allowed step durations [{lo:g}, {hi:g}] ms")
+        problem = length_step_problem(a, d)  # what is left: the speed limit of every length command
+        if problem:
+            raise InputError(f"{data.point(i)}: {problem}")
         if math.isnan(t1) and math.isnan(t2):
             raise InputError(f"{data.point(i)}: neither T1 nor T2 is given; each step needs at least one")
         for key, value in (("t1", t1), ("t2", t2)):

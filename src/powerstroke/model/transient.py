@@ -28,7 +28,7 @@ import math
 from functools import lru_cache
 from typing import NamedTuple
 
-from .._jit import njit, njit_cached
+from .._jit import njit, njit_cached, python_function
 from ..errors import InputError
 from ..parameters import ParameterSet
 from .activation import condition_scales, overlap_bridges
@@ -272,6 +272,24 @@ def derivatives(x, N, v_a, c) -> Rates:
 def tension(x, N, v_a, c):
     """External tension k N_s x_bar + A46 v_a [pN] (Eq. 3.3 and the viscous term of Sec. 4.5.2)."""
     return c.k * N * x + c.A46 * v_a
+
+
+def eq_5_10_pole(c: Constants) -> float:
+    """The x_bar [nm] at which Eq. 5.10 is singular: theta_dot = -A96_high makes A96 + theta_dot zero.
+
+    Under stretch theta_dot falls with v (Eq. 4.42, A65 < 0) and reaches -A96_high at
+    v = A66 + A96_high/|A65| (47 nm/ms with the thesis's constants). That is beyond the highest
+    steady stretch rate, so the pole lies in the yield extension of v*(x_bar) (YIELD_SLOPE), where
+    the thesis defines no steady state. At it phi changes sign through infinity, D = 1 - phi theta'
+    becomes huge and x_bar freezes, while F (Eq. 4.45 far beyond its range) is 0: no bridge
+    re-attaches. A run that reaches it has left the model's domain (docs/thesis-decoding.md).
+    """
+    v_pole = c.A66 + c.A96_high / -c.A65
+    if v_pole <= c.v_peak:  # on the steady curve itself
+        x_ref = python_function(x_ss)(v_pole, c)
+    else:
+        x_ref = c.x_peak + (v_pole - c.v_peak) / YIELD_SLOPE
+    return x_ref * c.x_scale
 
 
 # --- building the constants -------------------------------------------------------------

@@ -26,11 +26,10 @@ from pathlib import Path
 
 from ..errors import InputError, ParameterError
 from ..units import to_internal
+from .limits import LENGTH_STEP_DURATION_MS, MAX_SPEED_NM_MS, MAX_STEP_AMPLITUDE_NM, length_step_problem, speed_problem
+from .profiles import QUINTIC_PEAK
 from .schema import Activate, Hold, LengthStep, LengthTrace, LoadClamp, Protocol, Ramp
 
-LENGTH_STEP_DURATION_MS = (0.01, 5.0)
-MAX_STEP_AMPLITUDE_NM = 20.0
-MAX_SPEED_NM_MS = 50.0
 HALF_SARCOMERE_NM = 1050.0  #: at the 2.1 um optimum, for muscle_length -> half-sarcomeres
 
 _PROTOCOL_KEYS = {"name", "pca", "atp", "temperature", "sarcomere_length", "tension_floor"}
@@ -141,7 +140,10 @@ def _step(r: _Reader, table, where: str, base_dir: Path | None, half_sarcomere_n
         amplitude = q("amplitude", "nm", bounds=(-MAX_STEP_AMPLITUDE_NM, MAX_STEP_AMPLITUDE_NM))
         if amplitude == 0:
             r.fail(f"{where}.amplitude", "must be non-zero (use a hold)")
-        return LengthStep(amplitude=amplitude, duration=q("duration", "ms", bounds=LENGTH_STEP_DURATION_MS),
+        duration = q("duration", "ms", bounds=LENGTH_STEP_DURATION_MS)
+        if speed_problem(QUINTIC_PEAK * amplitude / duration):
+            r.fail(where, length_step_problem(amplitude, duration))
+        return LengthStep(amplitude=amplitude, duration=duration,
                           recovery=q("recovery", "ms", default=50.0, positive=True))
     if kind == "length_trace":
         return _trace(r, table, where, base_dir)
@@ -188,4 +190,9 @@ def _trace(r: _Reader, table: dict, where: str, base_dir: Path | None) -> Length
         r.fail(f"{where}.file", f"{path}: the length change must start at 0 nm")
     if any(abs(x) > 10 * MAX_STEP_AMPLITUDE_NM for x in length):
         r.fail(f"{where}.file", f"{path}: length changes beyond +/-{10 * MAX_STEP_AMPLITUDE_NM:g} nm are not supported")
+    slopes = [(b - a) / (tb - ta) for a, b, ta, tb in zip(length, length[1:], time, time[1:])]
+    fastest = max(range(len(slopes)), key=lambda i: abs(slopes[i]))
+    problem = speed_problem(slopes[fastest])
+    if problem:
+        r.fail(f"{where}.file", f"{path}: from {time[fastest]:g} to {time[fastest + 1]:g} ms the trace moves at {problem}")
     return LengthTrace(time=time, length=length, source=str(path))

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+QUINTIC_PEAK = 1.875  #: peak velocity of the quintic step in units of amplitude/duration (30/16, at s = 1/2)
+
 
 def quintic_velocity(t: float, amplitude: float, duration: float) -> float:
     """Velocity [nm/ms] of the fifth-order polynomial step of Sec. 5.2 at time t in the step.

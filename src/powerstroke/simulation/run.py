@@ -8,8 +8,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .._jit import python_function
-from ..errors import NumericalError
-from ..model.transient import Constants, build_constants, derivatives, reference_F_G, tension
+from ..errors import NumericalError, OutsideModelError
+from ..model.transient import Constants, build_constants, derivatives, eq_5_10_pole, reference_F_G, tension
 from ..parameters import THESIS, ParameterSet
 from ..protocols.schema import Protocol
 from . import compiled as cc
@@ -84,6 +84,7 @@ def simulate(protocol: Protocol, params: ParameterSet = THESIS, rtol: float = RT
     started = time.perf_counter()
     c = build_constants(params, protocol.pca, protocol.atp_mM, protocol.sarcomere_length_um, protocol.temperature_C)
     floor = protocol.tension_floor * c.T0
+    pole = eq_5_10_pole(c)
     y = initial_state(c)
     segments = build_segments(protocol, params.V_m)
     chunks, stats = [], {"nfev": 0, "events": 0, "slack_entries": 0, "D_clipped": 0, "segments": len(segments)}
@@ -101,10 +102,12 @@ def simulate(protocol: Protocol, params: ParameterSet = THESIS, rtol: float = RT
             seg = segments[k] = _with_start_load(seg, float(start))
             if seg.mass <= MASSLESS:
                 y[V_A] = sliding_velocity(seg.t0, y, Mode(seg, False, floor), c)
+        first = len(chunks)
         if engine == "compiled":
             y, slack = _integrate_compiled(seg, y, slack, c, floor, (rtol, atol), counter, stats, chunks)
         else:
             y, slack = _integrate_segment(seg, y, slack, c, floor, (rtol, atol), counter, stats, chunks, protocol)
+        _refuse_beyond_pole(seg, chunks[first:], pole, c)
         if progress is not None:
             progress(seg.t1, segments[-1].t1)
     stats["D_clipped"] = counter[0]
@@ -216,6 +219,21 @@ def _integrate_segment(seg, y, slack, c, floor, tolerances, counter, stats, chun
             y[SLACK] = 0.0
         t = np.nextafter(t, np.inf)
     return y, slack
+
+
+def _refuse_beyond_pole(seg: Segment, blocks, pole: float, c: Constants) -> None:
+    """A fibre at rest with x_bar beyond Eq. 5.10's pole has left the model (model.transient.eq_5_10_pole):
+    x_bar freezes there with every bridge detached for good. While the fibre moves, Eq. 5.10's recovery
+    term is gated off and x_bar may pass the pole and come back; once v_a = 0 it cannot. Refused, never
+    returned as a result."""
+    for block in blocks:
+        trapped = np.nonzero((block[cc.ROW_X_BAR] >= pole) & (block[cc.ROW_VELOCITY] == 0.0))[0]
+        if trapped.size:
+            t = block[cc.ROW_T, trapped[0]]
+            raise OutsideModelError(
+                f"{seg.label}: at t = {t:.6g} ms the fibre comes to rest with x_bar beyond {pole:.4g} nm, past the "
+                f"highest steady extension ({c.x_peak * c.x_scale:.4g} nm) where Eq. 5.10 is singular; the model "
+                f"does not describe the recovery from a stretch this fast and far (make it slower or smaller)")
 
 
 def _with_start_load(seg: Segment, start: float) -> Segment:
