@@ -18,14 +18,15 @@ from hypothesis import strategies as st
 from powerstroke import NumericalError, THESIS, steady_state
 from powerstroke.errors import OutsideModelError
 from powerstroke.protocols import protocol_from_dict
+from powerstroke.protocols.limits import length_step_problem
 from powerstroke.simulation import simulate
 
 ms = lambda lo, hi: st.floats(lo, hi).map(lambda x: f"{x:.4g} ms")  # noqa: E731
 
-length_step = st.fixed_dictionaries({
-    "kind": st.just("length_step"),
-    "amplitude": st.floats(-15.0, 8.0).filter(lambda a: abs(a) > 0.05).map(lambda a: f"{a:.3g} nm"),
-    "duration": ms(0.02, 2.0), "recovery": ms(1.0, 3.0)})
+length_step = st.tuples(st.floats(-15.0, 8.0).filter(lambda a: abs(a) > 0.05), st.floats(0.02, 2.0)).filter(
+    lambda ad: length_step_problem(float(f"{ad[0]:.3g}"), float(f"{ad[1]:.4g}")) is None).flatmap(  # within the speed limit
+    lambda ad: st.fixed_dictionaries({"kind": st.just("length_step"), "amplitude": st.just(f"{ad[0]:.3g} nm"),
+                                      "duration": st.just(f"{ad[1]:.4g} ms"), "recovery": ms(1.0, 3.0)}))
 ramp = st.fixed_dictionaries({
     "kind": st.just("ramp"), "velocity": st.floats(-2.2, 4.0).map(lambda v: f"{v:.3g} um/s"), "duration": ms(1.0, 5.0)})
 hold = st.fixed_dictionaries({"kind": st.just("hold"), "duration": ms(0.5, 5.0)})

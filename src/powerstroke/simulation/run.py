@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import time
 from dataclasses import dataclass, field
 
@@ -222,12 +223,14 @@ def _integrate_segment(seg, y, slack, c, floor, tolerances, counter, stats, chun
 
 
 def _refuse_beyond_pole(seg: Segment, blocks, pole: float, c: Constants) -> None:
-    """A fibre at rest with x_bar beyond Eq. 5.10's pole has left the model (model.transient.eq_5_10_pole):
-    x_bar freezes there with every bridge detached for good. While the fibre moves, Eq. 5.10's recovery
-    term is gated off and x_bar may pass the pole and come back; once v_a = 0 it cannot. Refused, never
-    returned as a result."""
+    """A fibre (nearly) at rest with x_bar beyond Eq. 5.10's pole has left the model
+    (model.transient.eq_5_10_pole): x_bar freezes there with every bridge detached for good. While the
+    fibre moves, Eq. 5.10's recovery term is gated off by e^(-A93 v_a^2) and x_bar may pass the pole and
+    come back; once the gate is open (past 1/2) it cannot (docs/investigations/length_control_findings.md).
+    Refused, never returned as a result."""
+    gate_open = c.sc1 * math.sqrt(math.log(2.0) / c.A93)  # |v_a| at which e^(-A93 v^2) of Eq. 5.10 passes 1/2
     for block in blocks:
-        trapped = np.nonzero((block[cc.ROW_X_BAR] >= pole) & (block[cc.ROW_VELOCITY] == 0.0))[0]
+        trapped = np.nonzero((block[cc.ROW_X_BAR] >= pole) & (np.abs(block[cc.ROW_VELOCITY]) <= gate_open))[0]
         if trapped.size:
             t = block[cc.ROW_T, trapped[0]]
             raise OutsideModelError(
