@@ -20,6 +20,7 @@ from hypothesis import strategies as st
 from powerstroke import THESIS
 from powerstroke.analysis.transients import X_BAR_RETURN_NM
 from powerstroke.protocols import load_protocol
+from powerstroke.protocols.limits import length_step_problem
 from powerstroke.protocols.schema import Activate, Hold, LengthStep, LengthTrace, LoadClamp, Protocol, Ramp
 from powerstroke.simulation import simulate
 
@@ -109,8 +110,9 @@ def test_the_engines_agree_where_the_slack_spans_a_segment_boundary():
 
 times = st.floats(0.01, 3.0)
 step_kinds = st.one_of(
-    st.builds(LengthStep, st.floats(-15.0, 6.0).filter(lambda a: abs(a) > 0.05), st.floats(0.01, 2.0),
-              st.floats(0.5, 20.0)),
+    st.tuples(st.floats(-15.0, 6.0).filter(lambda a: abs(a) > 0.05), st.floats(0.01, 2.0), st.floats(0.5, 20.0))
+    .filter(lambda a_d_r: length_step_problem(a_d_r[0], a_d_r[1]) is None)  # within the speed limit
+    .map(lambda a_d_r: LengthStep(*a_d_r)),
     st.builds(Ramp, st.floats(-50.0, 20.0), times),
     st.builds(Hold, times),
     st.lists(st.tuples(st.floats(0.01, 1.0), st.floats(-20.0, 20.0)), min_size=1, max_size=5).map(

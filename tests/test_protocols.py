@@ -181,7 +181,7 @@ TRACE_TOML = ACTIVATE + '\n[[step]]\nkind = "length_trace"\nfile = "trace.csv"\n
         ("time [ms],length [nm]\n0,0\n2,1\n1,2\n", "times must start at 0 ms and increase"),
         ("time [ms],length [nm]\n0,0\n1,1\n1,2\n", "times must start at 0 ms and increase"),
         ("time [ms],length [nm]\n0.5,0\n1,1\n", "times must start at 0 ms and increase"),
-        ("time [ms],length [nm]\n0,0\n", "times must start at 0 ms and increase"),  # one point
+        ("time [ms],length [nm]\n0,0\n", "a trace needs at least two rows (time, length), found 1"),  # issue 14
         ("time [ms],length [nm]\n0,1\n1,1\n", "must start at 0 nm"),
         ("time [ms],length [nm]\n0,0\n1,abc\n", "every time and length must be a number"),
         ("time [ms],length [nm]\n0,0\n1\n", "every time and length must be a number"),

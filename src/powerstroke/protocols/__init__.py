@@ -1,7 +1,8 @@
-"""Experiment protocols as validated data (TOML files)."""
+"""Experiment protocols as validated data (TOML or JSON files, dicts, or objects built in Python)."""
 
+from .export import json_schema
 from .loader import load_protocol, protocol_from_dict
 from .schema import Activate, Hold, LengthStep, LengthTrace, LoadClamp, Protocol, Ramp
 
 __all__ = ["Activate", "Hold", "LengthStep", "LengthTrace", "LoadClamp", "Protocol", "Ramp",
-           "load_protocol", "protocol_from_dict"]
+           "json_schema", "load_protocol", "protocol_from_dict"]

@@ -1,91 +1,285 @@
 """Protocols as data: an experiment is a sequence of steps under fixed conditions.
 
+This module is the protocol format's one declaration. Each field of each step kind and of the
+protocol head is declared once, with ``quantity(...)`` (its internal unit, bounds or positivity,
+default, the key and an example in files, a one-line doc). That declaration
+- validates objects built in Python (``__post_init__``: ``Hold(-5.0)`` raises InputError),
+- validates TOML, JSON and dicts (loader.py reads each key through the same check, so that its
+  message names the file, the key and the user's own text),
+- and is exported as a JSON Schema (export.json_schema).
+
 All values are in internal units (ms, nm, nm/ms); relative forces are fractions of the
-isometric tension T0. Objects are immutable and validated where they are built (loader.py).
+isometric tension T0. Objects are immutable.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+import math
+from dataclasses import MISSING, dataclass, field, fields
+from numbers import Real
+
+from ..errors import InputError
+from .limits import (LENGTH_STEP_DURATION_MS, MAX_SPEED_NM_MS, MAX_STEP_AMPLITUDE_NM, MAX_TRACE_LENGTH_NM,
+                     MUSCLE_LENGTH_NM, TEMPERATURE_RANGE_C, TEMPERATURE_REASON, length_step_problem,
+                     range_problem, speed_problem)
+from .profiles import QUINTIC_PEAK
+
+#: what a quantity in each internal unit measures (named in messages and in the JSON Schema)
+DIMENSIONS = {"ms": "time", "nm": "length", "um": "length", "nm/ms": "velocity", "mM": "concentration",
+              "degC": "temperature", "": "dimensionless"}
+
+
+REQUIRED = type("Required", (), {"__repr__": lambda self: "REQUIRED"})()  #: no default: a file must give it
+
+
+class SchemaError(InputError):
+    """A field of a protocol object is not allowed: ``key`` (None for the whole object) and
+    ``problem`` (what is wrong and what is allowed) let the loader name the file's own key."""
+
+    def __init__(self, owner: str, key: str | None, problem: str):
+        self.key, self.problem = key, problem
+        super().__init__(f"{owner}.{key}: {problem}" if key else f"{owner}: {problem}")
 
 
 @dataclass(frozen=True)
-class Activate:
+class Spec:
+    """The declaration of one quantity field."""
+
+    unit: str  #: internal unit ("" = dimensionless); files may use any unit of the same dimension
+    doc: str
+    example: str  #: as written in a file
+    bounds: tuple[float, float] | None = None  #: inclusive, in ``unit``
+    positive: bool = False
+    nonzero: str = ""  #: if set, 0 is refused with this advice
+    key: str = ""  #: the file's key, if not the attribute's name
+    none_word: str = ""  #: a file word that stands for None (load_clamp mass: "proportional")
+    reason: str = ""  #: why the bounds are what they are, said when they are exceeded
+    default: object = REQUIRED  #: a file may leave the key out (Python too, where field order allows)
+
+    @property
+    def dimension(self) -> str:
+        return DIMENSIONS[self.unit]
+
+
+def quantity(unit: str, doc: str, example: str, *, python_default: bool = True, **kw):
+    """A dataclass field declared by a Spec; the Spec's default is also the Python default unless
+    ``python_default`` is False (a field followed by a required one)."""
+    spec = Spec(unit, doc, example, **kw)
+    default = spec.default if python_default and spec.default is not REQUIRED else MISSING
+    return field(default=default, metadata={"spec": spec})
+
+
+def specs(cls) -> list[tuple[str, Spec]]:
+    """(attribute, Spec) of every declared quantity field of a step kind or of Protocol."""
+    return [(f.name, f.metadata["spec"]) for f in fields(cls) if "spec" in f.metadata]
+
+
+def field_problem(spec: Spec, value, shown: str | None = None) -> str | None:
+    """None if ``value`` (internal units) is allowed by ``spec``, else what is wrong and what is
+    allowed; ``shown`` is the value as the user wrote it (default: the value with its unit)."""
+    if value is None and spec.none_word:
+        return None
+    if isinstance(value, bool) or not isinstance(value, Real):
+        wanted = "a number" if not spec.unit else f"a number in {spec.unit} (internal unit)"
+        return f"expected {wanted}, got {value!r}"
+    shown = shown if shown is not None else f"{value:g} {spec.unit}".rstrip()
+    if not math.isfinite(value):
+        return f"must be finite, got {shown}"
+    if spec.nonzero and value == 0:
+        return f"must be non-zero ({spec.nonzero})"
+    if spec.positive and value <= 0:
+        return f"must be positive, got {shown}"
+    if spec.bounds is not None:
+        problem = range_problem(value, spec.bounds, spec.unit, shown)
+        if problem:
+            return f"{problem}: {spec.reason}" if spec.reason else problem
+    return None
+
+
+class _Declared:
+    """Validates every declared field on construction (and converts ints to floats)."""
+
+    def __post_init__(self):
+        owner = type(self).__name__
+        for name, spec in specs(type(self)):
+            value = getattr(self, name)
+            problem = field_problem(spec, value)
+            if problem:
+                raise SchemaError(owner, name, problem)
+            if value is not None:
+                object.__setattr__(self, name, float(value))
+        problem = self._cross_problem()
+        if problem:
+            raise SchemaError(owner, problem[0], problem[1])
+
+    def _cross_problem(self) -> tuple[str | None, str] | None:
+        """(key or None, problem) for a rule joining several fields."""
+        return None
+
+
+def _duration(doc="", example="400 ms", **kw):
+    return quantity("ms", doc or "how long the step lasts", example, positive=True, **kw)
+
+
+@dataclass(frozen=True)
+class Activate(_Declared):
     """Tetanic activation from rest (N_s = 0) at fixed length, held for ``duration``."""
 
-    duration: float  #: [ms]
+    duration: float = _duration()  #: [ms]
     kind: str = "activate"
 
 
 @dataclass(frozen=True)
-class Hold:
+class Hold(_Declared):
     """Isometric hold at the current length."""
 
-    duration: float  #: [ms]
+    duration: float = _duration(example="50 ms")  #: [ms]
     kind: str = "hold"
 
 
 @dataclass(frozen=True)
-class Ramp:
+class Ramp(_Declared):
     """Constant sliding velocity (isovelocity) for ``duration``."""
 
-    velocity: float  #: [nm/ms per half-sarcomere], + = stretch
-    duration: float  #: [ms]
+    velocity: float = quantity("nm/ms", "sliding velocity per half-sarcomere, + = stretch", "-1.05 um/s",
+                               bounds=(-MAX_SPEED_NM_MS, MAX_SPEED_NM_MS),
+                               reason="the speed limit of every length command")  #: [nm/ms per half-sarcomere]
+    duration: float = _duration(example="300 ms")  #: [ms]
     kind: str = "ramp"
 
 
 @dataclass(frozen=True)
-class LengthStep:
+class LengthStep(_Declared):
     """A length change with the thesis's fifth-order polynomial profile (Sec. 5.2), then a hold."""
 
-    amplitude: float  #: [nm per half-sarcomere], + = stretch
-    duration: float  #: [ms] of the change itself (0.01-5 ms)
-    recovery: float  #: [ms] isometric hold after it
+    amplitude: float = quantity("nm", "length change per half-sarcomere, + = stretch", "-4 nm",
+                                bounds=(-MAX_STEP_AMPLITUDE_NM, MAX_STEP_AMPLITUDE_NM), nonzero="use a hold")
+    duration: float = quantity("ms", "duration of the length change itself", "0.2 ms", bounds=LENGTH_STEP_DURATION_MS)
+    recovery: float = _duration("isometric hold after the change", "50 ms", default=50.0)  #: [ms]
     kind: str = "length_step"
+
+    def _cross_problem(self):
+        if speed_problem(QUINTIC_PEAK * self.amplitude / self.duration):  # the peak of Sec. 5.2's profile
+            return None, length_step_problem(self.amplitude, self.duration)
+        return None
 
 
 @dataclass(frozen=True)
 class LengthTrace:
-    """An arbitrary length change per half-sarcomere, linearly interpolated from a table."""
+    """An arbitrary length change per half-sarcomere, linearly interpolated from a table.
+
+    In files: ``file``, a CSV with columns 'time [ms]' and 'length [nm]', relative to the protocol.
+    """
 
     time: tuple[float, ...]  #: [ms], from 0, increasing
     length: tuple[float, ...]  #: [nm] change from the length at the start of the step
     source: str = ""
     kind: str = "length_trace"
 
+    def __post_init__(self):
+        object.__setattr__(self, "time", tuple(self.time))
+        object.__setattr__(self, "length", tuple(self.length))
+        problem = trace_problem(self.time, self.length)
+        if problem:
+            raise SchemaError("LengthTrace", None, problem)
+
     @property
     def duration(self) -> float:
         return self.time[-1]
 
 
+def trace_problem(time, length) -> str | None:
+    """None for an allowed length trace (times [ms], length changes [nm]), else what is wrong."""
+    if len(time) != len(length):
+        return f"{len(time)} times but {len(length)} lengths"
+    if len(time) < 2:
+        return f"a trace needs at least two rows (time, length), found {len(time)}"
+    if not all(isinstance(x, Real) and not isinstance(x, bool) for x in (*time, *length)):
+        return "every time and length must be a number"
+    if not all(math.isfinite(x) for x in (*time, *length)):
+        return "every time and length must be a finite number"
+    if time[0] != 0 or any(b <= a for a, b in zip(time, time[1:])):
+        return "times must start at 0 ms and increase"
+    if length[0] != 0:
+        return "the length change must start at 0 nm"
+    if any(abs(x) > MAX_TRACE_LENGTH_NM for x in length):
+        return f"length changes beyond +/-{MAX_TRACE_LENGTH_NM:g} nm are not supported"
+    slopes = [(b - a) / (tb - ta) for a, b, ta, tb in zip(length, length[1:], time, time[1:])]
+    fastest = max(range(len(slopes)), key=lambda i: abs(slopes[i]))
+    problem = speed_problem(slopes[fastest])
+    if problem:
+        return f"from {time[fastest]:g} to {time[fastest + 1]:g} ms the trace moves at {problem}"
+    return None
+
+
 @dataclass(frozen=True)
-class LoadClamp:
+class LoadClamp(_Declared):
     """The fibre drives a load: a step (``ramp`` = 0) or a ramp to ``load`` T0, with apparatus
     mass and viscosity, and ``half_sarcomeres`` in series (muscle length / half-sarcomere length).
     """
 
-    load: float  #: target external load [T0]
-    ramp: float  #: [ms] duration of the load change (0 = step)
-    duration: float  #: [ms] total, ramp included
-    mass: float | None  #: weight of the moving mass [T0]; None = proportional to the load
-    viscosity: float  #: [T0 / V_m], on the half-sarcomere velocity
-    half_sarcomeres: float  #: number in series
+    load: float = quantity("", "target external load [T0]", "0.8", bounds=(0.0, 2.0))
+    ramp: float = quantity("ms", "duration of the load change (0 = a step)", "4.5 ms", bounds=(0.0, 1e4),
+                           default=0.0, python_default=False)
+    duration: float = _duration("total duration, ramp included", "200 ms")
+    mass: float | None = quantity("", "weight of the moving mass [T0]; \"proportional\": proportional to the load",
+                                  "0.05", bounds=(0.0, 10.0), none_word="proportional", default=None)
+    viscosity: float = quantity("", "viscosity on the half-sarcomere velocity [T0 / V_m]", "0.0",
+                                bounds=(0.0, 100.0), default=0.0)
+    #: number in series; in files the muscle length, divided by the protocol's half-sarcomere length
+    half_sarcomeres: float = quantity("", "half-sarcomeres in series (in files: muscle_length)", "10 mm",
+                                      positive=True, default=10e6 / 1050.0)
     kind: str = "load_clamp"
 
+    def _cross_problem(self):
+        if self.ramp > self.duration:
+            return "ramp", f"{self.ramp:g} ms is longer than the clamp's duration {self.duration:g} ms"
+        return None
+
+
+#: the file's muscle_length of a load_clamp, converted to half_sarcomeres with the protocol's sarcomere length
+MUSCLE_LENGTH = Spec("nm", "length of the muscle (half-sarcomeres in series)", "10 mm", bounds=MUSCLE_LENGTH_NM,
+                     key="muscle_length", default=10e6)
 
 Step = Activate | Hold | Ramp | LengthStep | LengthTrace | LoadClamp
+STEP_KINDS = {cls.kind: cls for cls in (Activate, Hold, Ramp, LengthStep, LengthTrace, LoadClamp)}
 
 
 @dataclass(frozen=True)
-class Protocol:
+class Protocol(_Declared):
     steps: tuple[Step, ...]
     name: str = ""
-    pca: float = 4.5
-    atp_mM: float = 5.0
-    sarcomere_length_um: float = 2.1
-    temperature_C: float = 1.0  #: the thesis's reference temperature (Sec. 5.3.3)
-    tension_floor: float = 0.01  #: [T0] the fibre never goes slack below this (Sec. 5.2)
+    pca: float = quantity("", "pCa of the bath", "4.5", bounds=(0.0, 14.0), default=4.5)
+    atp_mM: float = quantity("mM", "[MgATP]", "5 mM", bounds=(0.0, 100.0), key="atp", default=5.0)
+    sarcomere_length_um: float = quantity("um", "sarcomere length", "2.1 um", bounds=(0.5, 5.0),
+                                          key="sarcomere_length", default=2.1)
+    #: the thesis's reference temperature (Sec. 5.3.3) by default
+    temperature_C: float = quantity("degC", "temperature", "1 degC", bounds=TEMPERATURE_RANGE_C,
+                                    reason=TEMPERATURE_REASON, key="temperature", default=1.0)
+    #: [T0] the fibre never goes slack below this (Sec. 5.2)
+    tension_floor: float = quantity("", "tension below which the fibre goes slack [T0]", "0.01",
+                                    bounds=(0.0, 0.5), default=0.01)
     source: str = field(default="", compare=False)
+
+    def __post_init__(self):
+        if not isinstance(self.steps, (tuple, list)):
+            raise SchemaError("Protocol", "steps", f"expected a tuple of steps, got {type(self.steps).__name__}")
+        object.__setattr__(self, "steps", tuple(self.steps))
+        for i, step in enumerate(self.steps):
+            if not isinstance(step, tuple(STEP_KINDS.values())):
+                raise SchemaError("Protocol", f"steps[{i}]", f"expected a step ({', '.join(c.__name__ for c in STEP_KINDS.values())}), got {step!r}")
+        if not isinstance(self.name, str):
+            raise SchemaError("Protocol", "name", "must be a string")
+        super().__post_init__()
+
+    def _cross_problem(self):
+        half_sarcomere_nm = self.sarcomere_length_um * 500.0
+        for i, step in enumerate(self.steps):
+            if isinstance(step, LoadClamp):
+                problem = field_problem(MUSCLE_LENGTH, step.half_sarcomeres * half_sarcomere_nm)
+                if problem:
+                    return f"steps[{i}].half_sarcomeres", f"a muscle length of {problem}"
+        return None
 
     @property
     def duration(self) -> float:

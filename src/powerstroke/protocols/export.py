@@ -1,0 +1,78 @@
+"""The protocol file format as a JSON Schema (draft 2020-12), generated from schema.py's declarations.
+
+Quantities with a unit are strings ("400 ms"); the schema names their dimension and bounds in
+"description" (and in "x-unit", "x-bounds": JSON Schema cannot compare "0.03 um" with 20 nm).
+Dimensionless quantities are numbers with "minimum" and "maximum". The loader stays the judge:
+a file valid here may still break a rule that joins fields (the speed limit of a length step).
+"""
+
+from __future__ import annotations
+
+
+from .loader import _TEXT_KEYS, file_keys
+from .schema import REQUIRED, STEP_KINDS, LengthTrace, Protocol, Spec
+
+#: a number followed by a unit; "nan ms" and "inf ms" do not match
+QUANTITY_PATTERN = r"^\s*[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?\s*[^\s\d.+-].*$"
+_TEXT = {"name": {"type": "string", "description": "a name for the protocol"},
+         "file": {"type": "string", "description": "a CSV with columns 'time [ms]' and 'length [nm]', "
+                                                   "relative to the protocol file"}}
+
+
+def _property(spec: Spec) -> dict:
+    limits = []
+    if spec.bounds is not None:
+        limits.append(f"allowed [{spec.bounds[0]:g}, {spec.bounds[1]:g}] {spec.unit}".rstrip())
+    if spec.positive:
+        limits.append("positive")
+    if spec.nonzero:
+        limits.append("non-zero")
+    if spec.unit:
+        prop = {"type": "string", "pattern": QUANTITY_PATTERN, "x-unit": spec.unit}
+        what = f"a quantity of {spec.dimension} with its unit (internal unit {spec.unit})"
+    else:
+        prop = {"type": "number"}
+        what = "a number (dimensionless)"
+        if spec.bounds is not None:
+            prop["minimum"], prop["maximum"] = spec.bounds
+        if spec.positive:
+            prop["exclusiveMinimum"] = 0
+    if spec.bounds is not None:
+        prop["x-bounds"] = list(spec.bounds)
+    description = f"{spec.doc}: {what}" + (f"; {', '.join(limits)}" if limits else "")
+    if spec.none_word:
+        prop = {"oneOf": [prop, {"const": spec.none_word}]}
+        description += f"; or {spec.none_word!r}"
+    if spec.reason:
+        description += f" ({spec.reason})"
+    prop["description"] = description
+    prop["examples"] = [spec.example if spec.unit else float(spec.example)]
+    return prop
+
+
+def _object(cls, kind: str | None = None) -> dict:
+    properties = {key: _property(spec) for key, (_, spec) in file_keys(cls).items()}
+    properties.update({key: _TEXT[key] for key in _TEXT_KEYS.get(cls, ())})
+    required = [key for key, (_, spec) in file_keys(cls).items() if spec.default is REQUIRED]
+    if kind is not None:
+        properties = {"kind": {"const": kind}, **properties}
+        required = ["kind", *required] + (["file"] if cls is LengthTrace else [])
+    return {"type": "object", "description": (cls.__doc__ or "").strip().split("\n")[0],
+            "properties": properties, "required": required, "additionalProperties": False}
+
+
+def json_schema() -> dict:
+    """The JSON Schema of a protocol file (TOML or JSON: the same structure)."""
+    return {
+        "$schema": "https://json-schema.org/draft/2020-12/schema",
+        "title": "powerstroke protocol",
+        "description": "conditions in 'protocol', then the steps run in order",
+        "type": "object",
+        "properties": {
+            "protocol": {**_object(Protocol), "description": "the conditions of the whole run"},
+            "step": {"type": "array", "minItems": 1,
+                     "items": {"oneOf": [_object(cls, kind) for kind, cls in STEP_KINDS.items()]}},
+        },
+        "required": ["step"],
+        "additionalProperties": False,
+    }
