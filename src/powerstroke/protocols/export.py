@@ -2,7 +2,8 @@
 
 Quantities with a unit are strings ("400 ms"); the schema names their dimension and bounds in
 "description" (and in "x-unit", "x-bounds": JSON Schema cannot compare "0.03 um" with 20 nm).
-Dimensionless quantities are numbers with "minimum" and "maximum". The loader stays the judge:
+Dimensionless quantities are numbers with "minimum" and "maximum" (the loader also reads one
+written as a string, "4.5"; the schema states the canonical form). The loader stays the judge:
 a file valid here may still break a rule that joins fields (the speed limit of a length step).
 """
 
@@ -44,7 +45,7 @@ def _property(spec: Spec) -> dict:
         prop = {"oneOf": [prop, {"const": spec.none_word}]}
         description += f"; or {spec.none_word!r}"
     if spec.reason:
-        description += f" ({spec.reason})"
+        description += f": {spec.reason}"
     prop["description"] = description
     prop["examples"] = [spec.example if spec.unit else float(spec.example)]
     return prop
@@ -57,7 +58,7 @@ def _object(cls, kind: str | None = None) -> dict:
     if kind is not None:
         properties = {"kind": {"const": kind}, **properties}
         required = ["kind", *required] + (["file"] if cls is LengthTrace else [])
-    return {"type": "object", "description": (cls.__doc__ or "").strip().split("\n")[0],
+    return {"type": "object", "description": " ".join((cls.__doc__ or "").split("\n\n")[0].split()),
             "properties": properties, "required": required, "additionalProperties": False}
 
 

@@ -29,9 +29,9 @@ from pathlib import Path
 
 from ..errors import InputError, ParameterError
 from ..units import to_internal
-from .schema import MUSCLE_LENGTH, REQUIRED, STEP_KINDS, LengthTrace, LoadClamp, Protocol, SchemaError, Spec, field_problem, specs
+from .schema import (HALF_SARCOMERE_NM, MUSCLE_LENGTH, REQUIRED, STEP_KINDS, LengthTrace, LoadClamp, Protocol,
+                     SchemaError, Spec, field_problem, specs)
 
-HALF_SARCOMERE_NM = 1050.0  #: at the 2.1 um optimum, for muscle_length -> half-sarcomeres
 
 
 def file_keys(cls) -> dict[str, tuple[str, Spec]]:
@@ -63,7 +63,7 @@ class _Reader:
         label = f"{where}.{key}" if where else key
         if key not in table:
             if spec.default is REQUIRED:
-                self.fail(label, f"required (a quantity of {spec.dimension}, for example {spec.example!r})")
+                self.fail(label, f"required: {spec.expected}")
             return spec.default
         raw = table[key]
         if spec.none_word and raw == spec.none_word:
@@ -76,17 +76,16 @@ class _Reader:
 
     def convert(self, raw, spec: Spec, label: str) -> float:
         if isinstance(raw, bool) or not isinstance(raw, (str, Real)):
-            what = ("a number (dimensionless), for example " if not spec.unit else
-                    f"a quantity string with a unit of {spec.dimension}, such as ") + repr(spec.example)
-            self.fail(label, f"expected {what}; got {_kind(raw)}")
+            self.fail(label, f"expected {spec.expected}; got {_kind(raw)}")
         if isinstance(raw, Real) and not math.isfinite(raw):
             self.fail(label, f"must be finite, got {raw}")
         try:
             return to_internal(raw, spec.unit, label)
         except ParameterError as err:
             message = str(err)
-            if message.endswith("convertible to "):  # units.py names no unit for dimensionless
-                message += "a number (dimensionless)"
+            tail = "a quantity convertible to "
+            if message.endswith(tail):  # units.py names no unit for a dimensionless quantity
+                message = message[:-len(tail)] + "a number (dimensionless)"
             raise InputError(f"{self.origin}: {message}") from None
 
     def no_unknown(self, table: dict, allowed: set[str], where: str):

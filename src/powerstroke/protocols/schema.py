@@ -29,6 +29,7 @@ DIMENSIONS = {"ms": "time", "nm": "length", "um": "length", "nm/ms": "velocity",
               "degC": "temperature", "": "dimensionless"}
 
 
+HALF_SARCOMERE_NM = 1050.0  #: at the 2.1 um optimum, for muscle_length -> half-sarcomeres
 REQUIRED = type("Required", (), {"__repr__": lambda self: "REQUIRED"})()  #: no default: a file must give it
 
 
@@ -59,6 +60,13 @@ class Spec:
     @property
     def dimension(self) -> str:
         return DIMENSIONS[self.unit]
+
+    @property
+    def expected(self) -> str:
+        """What a file must give, for messages: a number, or a quantity string with a unit."""
+        if not self.unit:
+            return f"a number (dimensionless), for example {self.example}"
+        return f'a quantity string with a unit of {self.dimension}, such as "{self.example}"'
 
 
 def quantity(unit: str, doc: str, example: str, *, python_default: bool = True, **kw):
@@ -222,13 +230,13 @@ class LoadClamp(_Declared):
     ramp: float = quantity("ms", "duration of the load change (0 = a step)", "4.5 ms", bounds=(0.0, 1e4),
                            default=0.0, python_default=False)
     duration: float = _duration("total duration, ramp included", "200 ms")
-    mass: float | None = quantity("", "weight of the moving mass [T0]; \"proportional\": proportional to the load",
+    mass: float | None = quantity("", "weight of the moving mass [T0] (\"proportional\": proportional to the load)",
                                   "0.05", bounds=(0.0, 10.0), none_word="proportional", default=None)
     viscosity: float = quantity("", "viscosity on the half-sarcomere velocity [T0 / V_m]", "0.0",
                                 bounds=(0.0, 100.0), default=0.0)
     #: number in series; in files the muscle length, divided by the protocol's half-sarcomere length
     half_sarcomeres: float = quantity("", "half-sarcomeres in series (in files: muscle_length)", "10 mm",
-                                      positive=True, default=10e6 / 1050.0)
+                                      positive=True, default=10e6 / HALF_SARCOMERE_NM)
     kind: str = "load_clamp"
 
     def _cross_problem(self):
@@ -265,9 +273,11 @@ class Protocol(_Declared):
         if not isinstance(self.steps, (tuple, list)):
             raise SchemaError("Protocol", "steps", f"expected a tuple of steps, got {type(self.steps).__name__}")
         object.__setattr__(self, "steps", tuple(self.steps))
+        kinds = tuple(STEP_KINDS.values())
         for i, step in enumerate(self.steps):
-            if not isinstance(step, tuple(STEP_KINDS.values())):
-                raise SchemaError("Protocol", f"steps[{i}]", f"expected a step ({', '.join(c.__name__ for c in STEP_KINDS.values())}), got {step!r}")
+            if not isinstance(step, kinds):
+                names = ", ".join(c.__name__ for c in kinds)
+                raise SchemaError("Protocol", f"steps[{i}]", f"expected a step ({names}), got {step!r}")
         if not isinstance(self.name, str):
             raise SchemaError("Protocol", "name", "must be a string")
         super().__post_init__()
