@@ -72,7 +72,7 @@ def test_the_one_speed_limit_holds_for_python_built_steps(build, fragment):
 
 
 def test_python_built_values_in_bounds_are_kept_as_floats():
-    """The exact limits are allowed: 1.875 x 5.333 nm / 0.01 ms is just under 1000 um/s."""
+    """The limits themselves are allowed: 1.875 x 16/3 nm / 0.01 ms is 1000 um/s, to rounding."""
     step = LengthStep(16 / 3, 0.01, 1)
     assert step.recovery == 1.0 and isinstance(step.recovery, float)
     assert LengthStep(-4.0, 0.2).recovery == 50.0  # the declared default
@@ -246,12 +246,10 @@ def test_a_python_protocol_at_40_degc_is_refused():
 def test_every_example_as_json_loads_to_the_same_protocol(tmp_path, name):
     data = tomllib.loads((EXAMPLES / name).read_text())
     (tmp_path / "p.json").write_text(json.dumps(data))
-    if (EXAMPLES / "length_trace.csv").exists():
-        (tmp_path / "length_trace.csv").write_text((EXAMPLES / "length_trace.csv").read_text())
+    (tmp_path / "length_trace.csv").write_text((EXAMPLES / "length_trace.csv").read_text())
     from_json, from_toml = load_protocol(tmp_path / "p.json"), load_protocol(EXAMPLES / name)
-    assert from_json.steps == from_toml.steps or all(  # a trace's source path differs; its points do not
-        (a.time, a.length) == (b.time, b.length) if a.kind == "length_trace" else a == b
-        for a, b in zip(from_json.steps, from_toml.steps))
+    same_source = lambda p: [replace(s, source="") if s.kind == "length_trace" else s for s in p.steps]  # noqa: E731
+    assert same_source(from_json) == same_source(from_toml)  # the trace's path differs, its points do not
     assert replace(from_json, steps=()) == replace(from_toml, steps=())
 
 

@@ -46,7 +46,7 @@ def temperature_problem(temperature_C: float) -> str | None:
 
 def speed_problem(speed: float) -> str | None:
     """None if a commanded speed [nm/ms] is within the limit, else what is wrong and what is allowed."""
-    if abs(speed) <= MAX_SPEED_NM_MS:
+    if abs(speed) <= MAX_SPEED_NM_MS * (1 + REL_TOL):
         return None
     return (f"{abs(speed):.4g} um/s per half-sarcomere is faster than {MAX_SPEED_NM_MS:g} um/s, the limit of every "
             f"length command (the thesis's fastest, Fig. 5.6, peaks at 937.5 um/s)")
