@@ -110,10 +110,17 @@ def test_force_atp_recovers_generating_parameters(factors):
 
 
 def test_force_atp_cannot_determine_all_four_constants():
-    result = fit_force_atp(names=("A31", "A32", "A33", "A34"))
-    # Eq. 4.15 is invariant under a common factor: an exact null direction through all four
+    # 3 informative ratios (the 40 uM point is the normaliser) for 4 parameters: refused (issue 14)
+    one_line_input_error(lambda: fit_force_atp(names=("A31", "A32", "A33", "A34")),
+                         "3 distinct data point(s) for 4 free parameter(s)", "at least 4")
+    atp = np.array([0.04, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0])
+    ref = _isometric(THESIS, atp_mM=0.04)
+    data = from_arrays("force-atp", atp, [_isometric(THESIS, atp_mM=float(a)) / ref for a in atp], "relative", "model")
+    result = fit_force_atp(data, names=("A31", "A32", "A33", "A34"))
+    # Eq. 4.15 is invariant under a common factor: an exact null direction through all four,
+    # however many points there are
     assert result.not_identifiable.all()
-    assert result.dof == -1  # 3 informative ratios (the 40 uM point is the normaliser) for 4 parameters
+    assert result.dof == 2  # 6 informative ratios for 4 parameters
 
 
 # c_r0 is started high in both: 10 % below 0.6 already makes T_b + T_m1 negative (Eq. 4.30),
@@ -435,8 +442,7 @@ def test_an_active_bound_hands_the_fit_from_lm_to_trf():
 
 @pytest.mark.parametrize(
     "group, example, reference",
-    [("force-atp", "cooke_bialek1979_atp.csv", fit_force_atp),
-     ("force-length", "gordon1966_corners_length.csv", fit_force_length)],
+    [("force-length", "gordon1966_corners_length.csv", fit_force_length)],
 )
 def test_example_user_files_give_the_reference_fit(group, example, reference):
     from pathlib import Path
@@ -445,6 +451,17 @@ def test_example_user_files_give_the_reference_fit(group, example, reference):
     result = GROUPS[group].fit(read_user_csv(path, kind=GROUPS[group].data_kind))
     # the same numbers in other units (uM, %): only the unit conversion's rounding may differ
     assert result.estimates == pytest.approx(reference().estimates, rel=1e-6)
+
+
+def test_example_atp_file_has_no_degree_of_freedom_and_is_refused():
+    """The bundled reference (three ratios, three constants) may interpolate, as the thesis's
+    quoted numbers force; the same numbers given as a user's file need one degree of freedom."""
+    from pathlib import Path
+
+    path = Path(__file__).parents[1] / "examples" / "data" / "cooke_bialek1979_atp.csv"
+    one_line_input_error(lambda: fit_force_atp(read_user_csv(path)), "cooke_bialek1979_atp.csv",
+                         "3 distinct data point(s) for 3 free parameter(s) (A31, A32, A33)", "at least 4")
+    assert fit_force_atp().dof == 0
 
 
 def test_energy_reference_fit_is_the_same_from_a_distant_start():

@@ -25,7 +25,7 @@ import numpy as np
 from ..errors import InputError
 from ..parameters import ParameterSet
 from ..parameters.overrides import add_parameter_options, parameters_from_args
-from .core import FitNotConverged, FitResult
+from .core import NO_EFFECT, FitNotConverged, FitResult, Progress
 from .groups import GROUPS, Group
 from .userdata import read_user_csv
 
@@ -84,12 +84,16 @@ def run_fit(args) -> int:
             if args.group == ALL:
                 print(f"{group.name}: skipped, no reference data is bundled ({group.summary}); see docs/fitting.md\n")
                 continue
+        progress = Progress(f"fit {group.name}")  # quiet unless the fit runs for more than a few seconds
         try:
-            result = group.fit(data, params=base, names=names, start=start or None, max_nfev=args.max_evaluations)
+            result = group.fit(data, params=base, names=names, start=start or None, max_nfev=args.max_evaluations,
+                               progress=progress)
         except FitNotConverged as err:
             print(f"powerstroke: error: {err}", file=sys.stderr)
             status = 1
             continue
+        finally:
+            progress.finish()
         results.append((group, result))
         print(format_result(result, group))
         print()
@@ -151,6 +155,10 @@ def format_result(r: FitResult, group: Group | None = None) -> str:
         lines.append(f"held: {name} = {getattr(r.params, name):g}{' ' + unit if unit else ''} ({reason})")
     for note in r.notes:
         lines.append(f"note: {note}")
+    flagged = [name for name, f in zip(r.names, r.not_identifiable) if f]
+    if flagged:
+        lines.append(f"warning: not identifiable from these data: {', '.join(flagged)} (reasons above); "
+                     "a parameter file written with --out says so in a comment")
     return "\n".join(lines)
 
 
@@ -190,8 +198,10 @@ def write_residuals_csv(r: FitResult, path: Path) -> None:
 def parameter_file_text(r: FitResult) -> str:
     """A ``--params`` file: ``[parameters]`` with ``NAME = "VALUE UNIT"`` in internal units.
 
-    Every estimate is written (the fitted set is one solution; dropping a correlated member
-    would break it); a parameter flagged not identifiable gets a comment saying so.
+    Every estimate with an effect is written (the fitted set is one solution; dropping a
+    correlated member would break it), and a flagged one gets a comment saying why. A parameter
+    with no effect on the fit (``core.NO_EFFECT``) is written only as a comment: the data say
+    nothing about it, so the file leaves the base set's value in place.
     """
     lines = [
         f"# powerstroke fit {r.group}: estimates from {r.data}",
@@ -202,7 +212,8 @@ def parameter_file_text(r: FitResult) -> str:
     for name, unit, value, flagged, why in zip(r.names, r.units, r.estimates, r.not_identifiable, r.identifiability):
         if flagged:
             lines.append(f"# {name} is not identifiable from these data: {why}")
-        lines.append(f"{name} = {_toml_value(float(value), unit)}")
+        entry = f"{name} = {_toml_value(float(value), unit)}"
+        lines.append(f"# not written: {entry}" if flagged and NO_EFFECT in why else entry)
     return "\n".join(lines) + "\n"
 
 

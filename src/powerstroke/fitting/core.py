@@ -31,7 +31,22 @@ The thesis identified its constants with the Levenberg-Marquardt procedure (Pres
   eps^(2/3) ~ 4e-11 relative, so such a singular value is indistinguishable from zero); or
   (b) its |correlation| with another parameter exceeds ``CORRELATION_LIMIT`` = 0.95 (the data
   then determine only a combination of the two; 0.95 is the customary threshold).
-  A parameter flagged by (a) has SE = inf: the data do not bound it.
+  (c) its Jacobian column is zero: ||J_j|| below ``ZERO_COLUMN`` = 1e-8 of the data's own
+  scale ||observed / sigma|| (a central difference of a model with no dependence on the
+  parameter gives rounding noise ~ eps / JACOBIAN_STEP ~ 2e-11 of that scale; 1e-8 is well above
+  it and far below the effect of any parameter that moves the curve); with one parameter (a)
+  cannot fire, because the singular values are relative to the largest; or
+  (d) its SE exceeds ``SE_LIMIT`` = 1 times its magnitude (|estimate| for a log-scaled
+  parameter, the linear coordinate's unit otherwise): a one-SE interval then spans a factor e,
+  or includes zero, and the data do not fix even the parameter's order of magnitude.
+  A parameter flagged by (a) or (c) has SE = inf: the data do not bound it.
+- **Enough data.** A fit needs at least n + 1 distinct data points (distinct pairs of series
+  label and abscissa; repeated rows add no information) for n free parameters, one degree of
+  freedom; fewer is refused in one line naming the data, the count and the parameters.
+  ``min_dof=0`` allows an exact interpolation (the bundled three ratios of Cooke & Bialek).
+- **Progress.** ``progress`` (e.g. a ``Progress``) is called after every model evaluation with
+  the count and the cost of that point; ``Progress`` writes to stderr only once a fit has run
+  for ``Progress.after`` seconds, so short fits stay quiet.
 
 Departures from a textbook LM: a trial point the model refuses (a ``ParameterError`` for a
 non-physical combination, a ``NumericalError``, or an ``InputError`` for a condition the
@@ -43,6 +58,8 @@ output is an error, never a residual.
 from __future__ import annotations
 
 import math
+import sys
+import time
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 
@@ -54,6 +71,9 @@ from ..parameters import THESIS_PRINTED, ParameterSet, unknown_parameter_message
 
 RCOND = 1e-8  #: relative singular value below which J is singular in that direction (see module doc)
 NULL_COMPONENT = 0.1  #: a parameter takes part in a near-null direction if its component is >= this
+NO_EFFECT = "no effect on the fit"  #: how a zero Jacobian column is reported (parameter files test for it)
+ZERO_COLUMN = 1e-8  #: a Jacobian column below this fraction of ||observed / sigma|| is zero (no effect)
+SE_LIMIT = 1.0  #: SE above this many times a parameter's magnitude: not identifiable (see module doc)
 CORRELATION_LIMIT = 0.95  #: |correlation| above which two parameters are not separately identifiable
 JACOBIAN_STEP = 1e-5  #: central-difference step in the internal coordinate u (relative for log-scaled)
 LM_BUDGET = 200  #: LM iterations (scipy's nfev, Jacobians not counted) before trf takes over (the groups need < 100)
@@ -63,6 +83,34 @@ _PENALTY = 1e6  #: residual given to a trial point the model refuses (so that th
 
 class FitNotConverged(NumericalError):
     """The optimiser stopped without meeting its convergence criteria."""
+
+
+class Progress:
+    """A ``progress`` callback for ``fit_model``: one stderr line every ``every`` seconds, but only
+    once the fit has run for ``after`` seconds (a fit of a second or two stays quiet)."""
+
+    def __init__(self, label: str, *, after: float = 3.0, every: float = 5.0, stream=None, clock=time.monotonic):
+        self.label, self.after, self.every, self.clock = label, after, every, clock
+        self.stream = stream
+        self.begun = clock()
+        self.last = None  #: when the last line was written (None: nothing written yet)
+        self.evaluations = 0
+
+    def __call__(self, evaluations: int, cost: float) -> None:
+        self.evaluations = evaluations
+        now = self.clock()
+        if now - self.begun < self.after or (self.last is not None and now - self.last < self.every):
+            return
+        self.last = now
+        self._write(f"{self.label}: {evaluations} model evaluations, cost {cost:.4g}, {now - self.begun:.0f} s")
+
+    def finish(self) -> None:
+        """A closing line, if any progress line was written."""
+        if self.last is not None:
+            self._write(f"{self.label}: done, {self.evaluations} model evaluations in {self.clock() - self.begun:.0f} s")
+
+    def _write(self, line: str) -> None:
+        print(line, file=self.stream or sys.stderr, flush=True)
 
 
 class _BoundReached(Exception):
@@ -227,6 +275,8 @@ def fit_model(
     held: Mapping[str, str] | None = None,
     notes: Sequence[str] = (),
     diff_step: float | None = None,
+    min_dof: int = 1,
+    progress: Callable[[int, float], None] | None = None,
 ) -> FitResult:
     """Least-squares fit of the parameters ``names`` so that ``predict(p)`` matches ``observed``.
 
@@ -266,6 +316,14 @@ def fit_model(
     if x.shape != observed.shape or len(labels) != m:
         raise ValueError("x, labels and observed must have one entry per data point")
 
+    distinct = len(set(zip(labels, x.tolist())))
+    if distinct < n + min_dof:
+        what = f"{distinct} distinct data point(s)" + (f" (of {m})" if distinct < m else "")
+        raise InputError(
+            f"{group or 'fit'}: {data or 'the data'}: {what} for {n} free parameter(s) ({', '.join(names)}); "
+            f"a fit needs at least {n + min_dof}" + (" (one degree of freedom)" if min_dof == 1 else "")
+            + ": give more data or fit fewer parameters (--fit)"
+        )
     start_values, lower, upper = _start_and_bounds(params, names, start or {}, bounds or {}, group)
     coords = tuple(
         _Coordinate(log=True, scale=1.0) if lo >= 0 and s0 > 0
@@ -314,9 +372,10 @@ def fit_model(
         if np.any(u < u_lo) or np.any(u > u_hi):  # only LM, which knows no bounds, proposes such a point
             raise _BoundReached
         value = predicted_at(u)
-        if value is None:
-            return np.full(m, _PENALTY)
-        return (value - observed) / sigma
+        r = np.full(m, _PENALTY) if value is None else (value - observed) / sigma
+        if progress is not None:
+            progress(counter["evaluations"], 0.5 * float(np.dot(r, r)))
+        return r
 
     try:
         first = predicted_at(u0, refuse_ok=False)
@@ -390,7 +449,8 @@ def fit_model(
     J = _jacobian(refusable_residual, u_hat, r_hat, u_lo, u_hi, diff_step or JACOBIAN_STEP)
     estimates = np.array([c.to_value(float(u)) for c, u in zip(coords, u_hat)])
     slopes = np.array([c.slope(v) for c, v in zip(coords, estimates)])
-    se, corr, flags, reasons, singular = _statistics(J, r_hat, slopes, names)
+    data_scale = float(np.linalg.norm(observed / sigma))
+    se, corr, flags, reasons, singular = _statistics(J, r_hat, slopes, names, data_scale)
 
     if counter["refused"]:
         all_notes.append(
@@ -509,7 +569,7 @@ def _column_norms(J):
     return norms / top if top > 0 else norms
 
 
-def _statistics(J, r, slopes, names):
+def _statistics(J, r, slopes, names, data_scale=1.0):
     m, n = J.shape
     U, S, Vt = np.linalg.svd(J, full_matrices=False)
     S_full = np.zeros(n)
@@ -532,17 +592,25 @@ def _statistics(J, r, slopes, names):
     s2 = float(np.sum(r**2)) / dof if dof > 0 else math.nan
     var_u = np.diag(cov_unscaled).copy()
     se = np.sqrt(np.maximum(var_u, 0.0) * s2) * np.abs(slopes)
-    se[in_null] = math.inf
+    column = np.linalg.norm(J, axis=0)
+    zero = column <= ZERO_COLUMN * (data_scale or 1.0)
+    se[in_null | zero] = math.inf
+    with np.errstate(divide="ignore", invalid="ignore"):
+        too_wide = ~(in_null | zero) & (se > SE_LIMIT * np.abs(slopes))  # NaN (no dof) compares False
     with np.errstate(divide="ignore", invalid="ignore"):
         d = np.sqrt(var_u)
         corr = cov_unscaled / np.outer(d, d)
-    corr[in_null, :] = np.nan
-    corr[:, in_null] = np.nan
+    corr[in_null | zero, :] = np.nan
+    corr[:, in_null | zero] = np.nan
     np.fill_diagonal(corr, 1.0)
 
     reasons = []
     for i, name in enumerate(names):
         why = []
+        if zero[i]:
+            why.append(f"{NO_EFFECT} (Jacobian column < {ZERO_COLUMN:g} of the data's scale)")
+        elif too_wide[i]:
+            why.append(f"SE {se[i]:.3g} exceeds {SE_LIMIT:g} x its magnitude {abs(slopes[i]):.3g}")
         if in_null[i]:
             why.append(f"Jacobian singular in its direction (relative singular value < {RCOND:g})")
         partners = [

@@ -35,7 +35,10 @@ import numpy as np
 from ..analysis.hill import hill_energy_rate
 from ..data import load_reference
 from ..errors import InputError
+from ..errors import NumericalError
+from ..model.activation import atp_factor, atp_rate_factors, calcium_factor, condition_scales, overlap_bridges
 from ..model.isometric import isometric_constants
+from ..model.mechanics import tension
 from ..model.rates import reference_rates
 from ..model.steady import ATP_RANGE_MM, PCA_RANGE, SARCOMERE_RANGE_UM, steady_state
 from ..parameters import THESIS, ParameterSet
@@ -155,10 +158,10 @@ def fit_force_length(
     sl_um = data.x / 1e3
 
     def predict(p: ParameterSet) -> np.ndarray:
-        tension = np.array([_isometric_tension(p, sarcomere_length_um=s) for s in sl_um])
-        if relative:
-            return tension / _isometric_tension(p, sarcomere_length_um=4 * p.A03 / 1e3)
-        return tension * _tension_scale(data, p)
+        t = isometric_tensions(p, sarcomere_length_um=np.append(sl_um, 4 * p.A03 / 1e3))
+        if relative:  # relative to the optimum, 4 A03 (the last entry)
+            return t[:-1] / t[-1]
+        return t[:-1] * _tension_scale(data, p)
 
     return fit_model(
         predict, data.y, params, names, x=data.x, x_label=data.x_label, y_label=data.y_label,
@@ -169,9 +172,39 @@ def fit_force_length(
 
 
 def _isometric_tension(p: ParameterSet, **conditions) -> float:
-    """External isometric tension [pN] (Eq. 3.3 via ``steady_state``), [ATP] = atp_ref unless given."""
+    """External isometric tension [pN] (Eq. 3.3 via ``steady_state``), [ATP] = atp_ref unless given.
+
+    One ``steady_state`` call per condition: the reference for ``isometric_tensions``."""
     conditions.setdefault("atp_mM", p.atp_ref)
     return float(steady_state([0.0], params=p, **conditions).tension_external[0])
+
+
+def isometric_tensions(p: ParameterSet, *, sarcomere_length_um=2.1, pca=SATURATING_PCA, atp_mM=None) -> np.ndarray:
+    """External isometric tension [pN] at many conditions (arrays broadcast) from one ``steady_state``.
+
+    At v = 0 the conditions enter only through Z (Eq. 4.9) and the scale N2 N3 / N3_ref of the
+    strongly bound fraction (Eqs. 4.12, 4.15; ``condition_scales``), and x_bar does not depend on
+    them, so T = k Z N_ref (N2 N3 / N3_ref) x_bar (Eq. 3.3; A46 v = 0). N_ref and x_bar come from
+    one ``steady_state`` at the default conditions (N = F / (F + G) there, which needs no Z).
+    Equal to ``_isometric_tension`` row by row (tests/test_fitting_hardening.py); a fit of 1e5
+    rows then costs one steady state per evaluation instead of 1e5.
+    """
+    atp = np.asarray(p.atp_ref if atp_mM is None else atp_mM, dtype=float)
+    sl, pca = np.asarray(sarcomere_length_um, dtype=float), np.asarray(pca, dtype=float)
+    for name, values, (lo, hi), unit in (("sarcomere length", sl, SARCOMERE_RANGE_UM, " um"),
+                                         ("pCa", pca, PCA_RANGE, ""), ("[ATP]", atp, ATP_RANGE_MM, " mM")):
+        outside = values[(values < lo) | (values > hi)] if values.ndim else values[None][~(lo <= values <= hi)]
+        if outside.size:  # the words of steady_state's Conditions, which refuses the same values
+            raise InputError(f"{name} = {float(outside[0]):g}{unit} is outside the allowed range [{lo:g}, {hi:g}]{unit}")
+    ref = steady_state([0.0], params=p)
+    N_ref = float(ref.F[0] / (ref.F[0] + ref.G[0])) / condition_scales(ref.conditions.pca, ref.conditions.atp_mM, p)[0]
+    _, g3 = atp_rate_factors(atp, p)
+    if np.any(g3 < 0):
+        raise NumericalError("Eq. 4.17 gives a negative g3: A33 must exceed A31 - A32 [ATP]")
+    N = N_ref * calcium_factor(pca, p) * atp_factor(atp, p) / atp_factor(p.atp_ref, p)
+    if np.any(N >= 1.0):
+        raise NumericalError("these conditions ask for more strongly bound bridges than the overlap holds (N >= 1)")
+    return tension(overlap_bridges(sl * 1e3, p) * N, ref.x_bar[0], p)
 
 
 # --------------------------------------------------------------------------------------------
@@ -202,10 +235,10 @@ def fit_force_pca(
     relative = data.y_mode == "relative"
 
     def predict(p: ParameterSet) -> np.ndarray:
-        tension = np.array([_isometric_tension(p, pca=float(c)) for c in data.x])
-        if relative:
-            return tension / _isometric_tension(p, pca=MAXIMUM_PCA)
-        return tension * _tension_scale(data, p)
+        t = isometric_tensions(p, pca=np.append(data.x, MAXIMUM_PCA))
+        if relative:  # relative to full activation (the last entry)
+            return t[:-1] / t[-1]
+        return t[:-1] * _tension_scale(data, p)
 
     return fit_model(
         predict, data.y, params, names, x=data.x, x_label=data.x_label, y_label=data.y_label,
@@ -227,9 +260,12 @@ def fit_force_atp(
     ``data/cooke_bialek1979_points.csv``), i.e. three informative ratios. Default fitted:
     A31, A32, A33, with A34 held (``A34_HELD``); ask for A34 too and all four are flagged.
     With three ratios and three parameters there is no degree of freedom: the fit interpolates
-    and has no standard errors.
+    and has no standard errors (allowed for this bundled reference only, ``min_dof=0``; user data
+    need one degree of freedom, ``core.fit_model``).
     """
-    data = reference_force_atp() if data is None else data
+    if data is None:  # three quoted ratios for three constants: an exact interpolation, as the thesis had
+        data = reference_force_atp()
+        options.setdefault("min_dof", 0)
     _need_kind(data, "force-atp", "force-atp")
     _check_range(data, *ATP_RANGE_MM, "[ATP] [mM]")
     names = _names(names, ("A31", "A32", "A33"))
@@ -243,11 +279,10 @@ def fit_force_atp(
         reference_atp = float(data.x[top])
 
     def predict(p: ParameterSet) -> np.ndarray:
-        pca = SATURATING_PCA
-        tension = np.array([_isometric_tension(p, pca=pca, atp_mM=float(a)) for a in data.x[keep]])
-        if relative:
-            return tension / _isometric_tension(p, pca=pca, atp_mM=reference_atp)
-        return tension * _tension_scale(data, p)
+        t = isometric_tensions(p, atp_mM=data.x[keep] if not relative else np.append(data.x[keep], reference_atp))
+        if relative:  # relative to the data's maximum (the last entry)
+            return t[:-1] / t[-1]
+        return t * _tension_scale(data, p)
 
     notes = []
     if relative:

@@ -52,7 +52,9 @@ from ..protocols.limits import LENGTH_STEP_DURATION_MS, MAX_STEP_AMPLITUDE_NM, l
 from ..units import registry
 
 MIN_POINTS = 3  #: fewest data rows a file may hold (a curve needs at least three points)
-MAX_STEP_RATIO = 3.0  #: T1, T2 above this many T0 are a unit mistake (stretches reach about 2 T0)
+MAX_TENSION_RATIO = 3.0  #: |tension| above this many T0 is a unit mistake (stretches reach about 2 T0)
+MAX_STEP_RATIO = MAX_TENSION_RATIO  #: T1, T2 above this many T0 are a unit mistake
+MAX_ENERGY_RATIO = 10.0  #: |energy rate| above this many E0 is a unit mistake (Hill 1964 peaks at 3.6 E0)
 
 #: abscissa columns: name -> (internal unit, pint dimensionality, example unit, sign)
 _X_COLUMNS = {
@@ -212,7 +214,9 @@ def from_arrays(kind: str, x, y, y_mode: str, source: str = "in-memory data", co
     if not (np.all(np.isfinite(x)) and np.all(np.isfinite(y))):
         raise InputError(f"{source}: every value must be finite")
     name = "pCa" if x_key == "pca" else x_key
-    return UserData(kind, x, y, name, _X_COLUMNS[x_key][0], y_key, y_mode, source, tuple(comments))
+    data = UserData(kind, x, y, name, _X_COLUMNS[x_key][0], y_key, y_mode, source, tuple(comments))
+    _check_magnitudes(data, f"{y_key} [{y_mode}]", 1.0)
+    return data
 
 
 def read_user_csv(path: str | Path, kind: str | None = None) -> UserData | LengthStepData:
@@ -254,6 +258,9 @@ def read_user_csv(path: str | Path, kind: str | None = None) -> UserData | Lengt
     header_line, header = rows[0]
     columns = [_parse_header(where, header_line, i, text) for i, text in enumerate(header)]
     keys = [c[0] for c in columns]
+    for (key, unit), text in zip(columns, header):
+        if key in _TEXT_COLUMNS and unit:
+            raise InputError(f"{where}, line {header_line}: column {text!r} is text and takes no unit; write '{key}'")
     for key in set(keys):
         if keys.count(key) > 1:
             raise InputError(f"{where}, line {header_line}: column {key!r} appears twice")
@@ -291,10 +298,42 @@ def read_user_csv(path: str | Path, kind: str | None = None) -> UserData | Lengt
     if len(xs) < MIN_POINTS:
         raise InputError(f"{where}: {len(xs)} data row(s); at least {MIN_POINTS} are needed for a fit")
     name = "pCa" if x_key == "pca" else x_key
-    return UserData(
+    data = UserData(
         kind=found, x=np.array(xs) * x_factor, y=np.array(ys) * y_factor, x_name=name, x_unit=x_unit,
         y_name=keys[yi], y_mode=y_mode, source=where, comments=tuple(comments), lines=tuple(lines),
     )
+    _check_magnitudes(data, header[yi], y_factor)
+    return data
+
+
+def _check_magnitudes(data: UserData, column: str, factor: float) -> None:
+    """Refuse values no muscle gives: a unit mistake (a force in N per thick filament, a percentage
+    written [relative]). Tension within MAX_TENSION_RATIO T0, energy rate within MAX_ENERGY_RATIO E0
+    (T0 and E0 of the thesis's set: the bounds are generous, for unit mistakes, not physiology)."""
+    from ..model.isometric import isometric_constants
+    from ..parameters import THESIS
+
+    tension = data.y_name == "tension"
+    ratio, name = (MAX_TENSION_RATIO, "T0") if tension else (MAX_ENERGY_RATIO, "E0")
+    reference = THESIS.T0 if tension else isometric_constants(THESIS).E0  # pN, pN nm/ms
+    internal = _Y_COLUMNS[data.y_name][0]
+    limit = ratio * reference if data.y_mode == "absolute" else ratio
+    for i in np.flatnonzero(np.abs(data.y) > limit)[:1]:
+        written = f"{data.y[i] / factor:g} [{column.partition('[')[2].rstrip(']').strip()}]"
+        if data.y_mode == "absolute":
+            per = "per thick filament" if tension else "per half thick filament"
+            raise InputError(
+                f"{data.point(i)}, column {column!r}: {written} is {data.y[i]:.3g} {internal} {per}, beyond "
+                f"{ratio:g} {name} = {limit:.4g} {internal}; absolute values are {per} ({name} = {reference:.4g} "
+                f"{internal}): give a whole-muscle measurement relative to its maximum ([relative], [%]) or to {name} "
+                f"([{name}])"
+            )
+        hint = "" if factor != 1.0 or "%" in column else " (a percentage needs the unit [%])"
+        scale = "times the curve's maximum" if data.y_mode == "relative" else name
+        raise InputError(
+            f"{data.point(i)}, column {column!r}: {written} is {data.y[i]:g} {scale}; allowed within "
+            f"+-{ratio:g} {scale}{hint}"
+        )
 
 
 def _check_kind(where, found, kind):
