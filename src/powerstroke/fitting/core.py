@@ -360,6 +360,8 @@ def fit_model(
             return None
         if value.shape != observed.shape:
             raise ValueError(f"the model returned {value.shape} values for {observed.shape} data points")
+        if progress is not None:
+            progress(counter["evaluations"], 0.5 * float(np.sum(((value - observed) / sigma) ** 2)))
         if np.any(np.isnan(value)):
             where = int(np.flatnonzero(np.isnan(value))[0])
             raise NumericalError(
@@ -372,10 +374,7 @@ def fit_model(
         if np.any(u < u_lo) or np.any(u > u_hi):  # only LM, which knows no bounds, proposes such a point
             raise _BoundReached
         value = predicted_at(u)
-        r = np.full(m, _PENALTY) if value is None else (value - observed) / sigma
-        if progress is not None:
-            progress(counter["evaluations"], 0.5 * float(np.dot(r, r)))
-        return r
+        return np.full(m, _PENALTY) if value is None else (value - observed) / sigma
 
     try:
         first = predicted_at(u0, refuse_ok=False)
