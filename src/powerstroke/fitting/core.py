@@ -107,7 +107,8 @@ class Progress:
     def finish(self) -> None:
         """A closing line, if any progress line was written."""
         if self.last is not None:
-            self._write(f"{self.label}: done, {self.evaluations} model evaluations in {self.clock() - self.begun:.0f} s")
+            elapsed = self.clock() - self.begun
+            self._write(f"{self.label}: done, {self.evaluations} model evaluations in {elapsed:.0f} s")
 
     def _write(self, line: str) -> None:
         print(line, file=self.stream or sys.stderr, flush=True)

@@ -193,9 +193,10 @@ def isometric_tensions(p: ParameterSet, *, sarcomere_length_um=2.1, pca=SATURATI
     sl, pca = np.asarray(sarcomere_length_um, dtype=float), np.asarray(pca, dtype=float)
     for name, values, (lo, hi), unit in (("sarcomere length", sl, SARCOMERE_RANGE_UM, " um"),
                                          ("pCa", pca, PCA_RANGE, ""), ("[ATP]", atp, ATP_RANGE_MM, " mM")):
-        outside = values[(values < lo) | (values > hi)] if values.ndim else values[None][~(lo <= values <= hi)]
+        values = np.atleast_1d(values)
+        outside = values[~((values >= lo) & (values <= hi))]
         if outside.size:  # the words of steady_state's Conditions, which refuses the same values
-            raise InputError(f"{name} = {float(outside[0]):g}{unit} is outside the allowed range [{lo:g}, {hi:g}]{unit}")
+            raise InputError(f"{name} = {outside[0]:g}{unit} is outside the allowed range [{lo:g}, {hi:g}]{unit}")
     ref = steady_state([0.0], params=p)
     N_ref = float(ref.F[0] / (ref.F[0] + ref.G[0])) / condition_scales(ref.conditions.pca, ref.conditions.atp_mM, p)[0]
     _, g3 = atp_rate_factors(atp, p)
