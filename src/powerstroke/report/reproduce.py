@@ -1,14 +1,12 @@
 """``powerstroke reproduce``: every figure of chapters 4 and 5, the checks (checks.csv), and the HTML report.
 
-Everything is computed first and written last, into a temporary folder beside the target
-that is then moved into place file by file: a run that fails writes nothing, and files in the
-target that powerstroke did not write are left alone.
+Everything is computed first and written last, each file to a temporary file beside its
+target (output.Outputs), all moved into place at the end: a run that fails writes nothing, and
+files in the target that powerstroke did not write are left alone.
 """
 
 from __future__ import annotations
 
-import shutil
-import tempfile
 import time
 from dataclasses import dataclass
 from importlib import metadata, resources
@@ -17,6 +15,7 @@ from pathlib import Path
 from ..errors import InputError
 from ..figures.catalog import FIGURES
 from ..figures.data import FigureData, draw, write_csv
+from ..output import Outputs
 from ..parameters import THESIS, ParameterSet
 from ..validation import ALL_CHECKS, CheckResult, run_checks
 from .checktable import check_rows, status, write_checks_csv
@@ -77,24 +76,22 @@ def reproduce(out_dir: Path, params: ParameterSet = THESIS, figures=None, progre
         "date": time.strftime("%Y-%m-%d %H:%M:%S"),
     }
 
-    out_dir.parent.mkdir(parents=True, exist_ok=True)
-    with tempfile.TemporaryDirectory(dir=out_dir.parent, prefix=".powerstroke-") as tmp:
-        staging = Path(tmp)
+    header = {"powerstroke": meta["powerstroke"], "parameters": params.name}
+    with Outputs() as out:  # each file beside its target first; all moved into place, or none
+        folder = out.folder(out_dir, "--out")
         for fig in built:
-            draw(fig, staging / fig.stem)
-            write_csv(fig, staging / f"{fig.stem}.csv", {"powerstroke": meta["powerstroke"], "parameters": params.name})
+            stem = folder / fig.stem
+            out.write([stem.with_suffix(".png"), stem.with_suffix(".svg")],
+                      lambda tmps, fig=fig: draw(fig, tmps[0].with_suffix("")))
+            out.write(folder / f"{fig.stem}.csv", lambda tmp, fig=fig: write_csv(fig, tmp, header))
         for record in RECORDS:
-            (staging / record).write_text(resources.files(__package__).joinpath(record).read_text())
+            text = resources.files(__package__).joinpath(record).read_text()
+            out.write(folder / record, lambda tmp, text=text: tmp.write_text(text))
         meta["computed in"] = f"{time.perf_counter() - start:.1f} s (figures, checks and fits, before writing)"
         rows = check_rows(results)  # one table for both writers
-        write_checks_csv(staging / CHECK_TABLE, rows)
-        write_report(staging / REPORT, built, rows, meta, [fit_section(fits)] if fits else [])
-        out_dir.mkdir(exist_ok=True)
-        written = []
-        for item in sorted(staging.iterdir()):
-            target = out_dir / item.name
-            shutil.move(str(item), str(target))
-            written.append(target)
+        out.write(folder / CHECK_TABLE, lambda tmp: write_checks_csv(tmp, rows))
+        out.write(folder / REPORT, lambda tmp: write_report(tmp, built, rows, meta, [fit_section(fits)] if fits else []))
+    written = sorted(out.written)
     return Reproduction(tuple(built), tuple(results), tuple(written), time.perf_counter() - start)
 
 
