@@ -14,8 +14,8 @@ def test_steady_csv_columns_and_rows(tmp_path):
     assert main(["steady", "--velocity", "-1", "0", "0.5", "--csv", str(out)]) == 0
     rows = list(csv.DictReader(out.open()))
     assert len(rows) == 3
-    for column in ("velocity [um/s]", "tension [pN]", "N_s", "x_bar [nm]", "energy_rate [pN*nm/ms]",
-                   "F [1/s]", "G [1/s]", "T_am [ms]", "N_am"):
+    for column in ("velocity [um/s]", "tension [pN]", "N_s [bridges]", "x_bar [nm]", "energy_rate [pN*nm/ms]",
+                   "F [1/s]", "G [1/s]", "T_am [ms]", "N_am [bridges]"):
         assert column in rows[0]
     for row in rows:  # the [T0] column is the [pN] one over the thesis's T0 = 449.7 pN (6 digits written)
         assert float(row["tension [T0]"]) == pytest.approx(float(row["tension [pN]"]) / 449.7, rel=1e-5)
@@ -69,7 +69,7 @@ def test_run_writes_series_summary_and_figure(tmp_path):
     out = tmp_path / "run"
     assert main(["run", "examples/protocols/step_release_0p2ms.toml", "--out", str(out)]) == 0
     rows = list(csv.DictReader((out / "timeseries.csv").open()))
-    assert {"time [ms]", "tension [T0]", "N_s", "x_bar [nm]", "velocity [um/s]"} <= set(rows[0])
+    assert {"time [ms]", "tension [T0]", "N_s [bridges]", "x_bar [nm]", "velocity [um/s]"} <= set(rows[0])
     summary = json.loads((out / "summary.json").read_text())
     step = summary["steps"][1]
     assert step["kind"] == "length_step"

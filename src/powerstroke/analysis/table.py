@@ -1,4 +1,6 @@
-"""Tables of model outputs. Every column name carries its unit; values leave internal units here."""
+"""Tables of model outputs. Every column name carries its unit; values leave internal units here.
+
+Bridge counts (N_s, N_am) are per half thick filament, like A01 (Sec. 4.5.1): unit [bridges]."""
 
 from __future__ import annotations
 
@@ -23,7 +25,7 @@ def steady_table(s: SteadyState) -> tuple[list[str], np.ndarray]:
         "tension [pN]": s.tension,
         "tension [T0]": s.tension / p.T0,
         "external_tension [pN]": s.tension_external,
-        "N_s": s.N_s,
+        "N_s [bridges]": s.N_s,
         "x_bar [nm]": s.x_bar,
         "theta_dot [rad/s]": s.theta_dot * PER_MS_TO_PER_S,
         "energy_rate [pN*nm/ms]": s.energy_rate,
@@ -31,8 +33,8 @@ def steady_table(s: SteadyState) -> tuple[list[str], np.ndarray]:
         "F [1/s]": s.F * PER_MS_TO_PER_S,
         "G [1/s]": s.G * PER_MS_TO_PER_S,
         "T_am [ms]": s.T_am,
-        "N_am": s.N_am,
-        "N_s_cycle": s.N_s_cycle,
+        "N_am [bridges]": s.N_am,
+        "N_s_cycle [bridges]": s.N_s_cycle,
         "F_cycle [1/s]": s.F_cycle * PER_MS_TO_PER_S,
         "G_cycle [1/s]": s.G_cycle * PER_MS_TO_PER_S,
         "extrapolated": s.extrapolated.astype(float),

@@ -12,7 +12,7 @@ def run_table(result) -> tuple[list[str], np.ndarray]:
         "time [ms]": result.t,
         "tension [pN]": result.tension,
         "tension [T0]": result.tension / result.T0,
-        "N_s": result.N_s,
+        "N_s [bridges]": result.N_s,  # per half thick filament, as in analysis.table
         "x_bar [nm]": result.x_bar,
         "length change [nm/half-sarcomere]": result.length,
         "commanded length change [nm/half-sarcomere]": result.commanded_length,
