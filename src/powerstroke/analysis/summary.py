@@ -12,7 +12,11 @@ from .transients import final_value, oscillation, rise_time, t1_t2
 
 
 def summarize(result) -> dict:
-    """Summary of a SimulationResult: per protocol step, and the final state. Relative tension in T0."""
+    """Summary of a SimulationResult: per protocol step, and the final state. Relative tension in T0.
+
+    Two end tensions, named apart: each step's ``final_tension_T0_mean_last_5pct`` (time-weighted
+    mean over the last 5 % of the step, robust to a residual oscillation) and the run's
+    ``final.tension_T0_last_sample`` (the last point written)."""
     T = result.tension / result.T0
     steps = []
     for index, step in enumerate(result.protocol.steps):
@@ -20,7 +24,7 @@ def summarize(result) -> dict:
         start, end = seg[0].t0, seg[-1].t1
         inside = (result.t >= start) & (result.t <= end)
         entry = {"step": index + 1, "kind": step.kind, "start_ms": start, "end_ms": end,
-                 "final_tension_T0": _final(result.t[inside], T[inside])}
+                 "final_tension_T0_mean_last_5pct": _final(result.t[inside], T[inside])}
         if isinstance(step, Activate):
             entry["rise_time_90_ms"] = _safe(rise_time, result.t[inside], T[inside], 0.9, start)
         elif isinstance(step, LengthStep):
@@ -38,7 +42,7 @@ def summarize(result) -> dict:
     return {
         "protocol": result.protocol.name, "temperature_C": result.protocol.temperature_C,
         "steps": steps,
-        "final": _clean({"tension_T0": float(T[-1]), "N_s": float(result.N_s[-1]), "x_bar_nm": float(result.x_bar[-1])}),
+        "final": _clean({"tension_T0_last_sample": float(T[-1]), "N_s": float(result.N_s[-1]), "x_bar_nm": float(result.x_bar[-1])}),
         "solver": _clean(dict(result.stats)),
     }
 
