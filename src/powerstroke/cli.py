@@ -17,7 +17,7 @@ from .units import to_internal
 DEFAULT_SWEEP = np.unique(np.concatenate([
     np.linspace(-1.05, 0.0, 22), [0.005, 0.01, 0.015, 0.02, 0.03, 0.05, 0.075], np.linspace(0.1, 1.0, 10),
 ]))
-SHOWN = ["velocity [um/s]", "tension [T0]", "N_s", "x_bar [nm]", "energy_rate [E0]", "F [1/s]", "G [1/s]", "T_am [ms]"]
+SHOWN = ["velocity [um/s]", "tension [T0]", "N_s [bridges]", "x_bar [nm]", "energy_rate [E0]", "F [1/s]", "G [1/s]", "T_am [ms]"]
 
 
 class _Parser(argparse.ArgumentParser):
@@ -25,28 +25,43 @@ class _Parser(argparse.ArgumentParser):
         raise InputError(message)
 
 
+def _finite(value: float, text: str, unit: str) -> float:
+    if not np.isfinite(value):  # NaN and infinity are never a condition (argparse names the option)
+        raise argparse.ArgumentTypeError(f"expected a finite number{' in ' + unit if unit else ''}, got {text!r}")
+    return value
+
+
+def _number(unit: str = ""):
+    """An argparse type: a finite float (a bare number in ``unit``, the option's documented unit)."""
+    def parse(text: str) -> float:
+        return _finite(float(text), text, unit)  # argparse turns a ValueError into "invalid float value"
+
+    parse.__name__ = "float"
+    return parse
+
+
 def _velocity(text: str) -> float:
     try:
-        return float(text)
+        value = float(text)  # a bare number is in um/s (== nm/ms)
     except ValueError:
-        pass
-    try:
-        return to_internal(text, "nm/ms", "--velocity")  # "2.1 um/s" and the like
-    except PowerstrokeError as err:
-        raise argparse.ArgumentTypeError(str(err)) from None
+        try:
+            value = to_internal(text, "nm/ms", "--velocity")  # "2.1 um/s" and the like
+        except PowerstrokeError as err:  # argparse prefixes "argument --velocity: " itself
+            raise argparse.ArgumentTypeError(str(err).removeprefix("--velocity: ")) from None
+    return _finite(value, text, "um/s")
 
 
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="powerstroke", description="Cross-bridge model of skeletal muscle (thesis chapters 4-5).")
-    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
 
     steady = sub.add_parser("steady", help="steady-state relations of chapter 4 (table, CSV, figure)")
     steady.add_argument("--velocity", nargs="+", type=_velocity, metavar="V",
                         help="sliding velocities in um/s per half-sarcomere, positive for stretch "
                         "(default: 39 values from -1.05 V_m to V_m, dense near slow stretch)")
-    steady.add_argument("--pca", type=float, default=4.5, help="pCa (default 4.5, saturating)")
-    steady.add_argument("--atp", type=float, default=None, metavar="MM", help="[ATP] in mM (default: atp_ref, 5 mM)")
-    steady.add_argument("--sarcomere-length", type=float, default=2.1, metavar="UM", help="sarcomere length in um (default 2.1)")
+    steady.add_argument("--pca", type=_number(), default=4.5, help="pCa (default 4.5, saturating)")
+    steady.add_argument("--atp", type=_number("mM"), default=None, metavar="MM", help="[ATP] in mM (default: atp_ref, 5 mM)")
+    steady.add_argument("--sarcomere-length", type=_number("um"), default=2.1, metavar="UM", help="sarcomere length in um (default 2.1)")
     steady.add_argument("--csv", type=Path, metavar="FILE", help="write the table to FILE")
     steady.add_argument("--plot", type=Path, metavar="FILE.png", help="write the force-velocity figure")
     steady.add_argument("--out", type=Path, metavar="DIR", help="write steady_state.csv and force_velocity.png into DIR")
@@ -59,11 +74,11 @@ def build_parser() -> argparse.ArgumentParser:
     add_parameter_options(run)
 
     steps = sub.add_parser("steps", help="Ford-Huxley-Simmons ladder of length steps from an isometric tetanus")
-    steps.add_argument("--amplitude", nargs="+", type=float, required=True, metavar="NM",
+    steps.add_argument("--amplitude", nargs="+", type=_number("nm"), required=True, metavar="NM",
                        help="step amplitudes in nm per half-sarcomere (negative = release)")
-    steps.add_argument("--duration", type=float, default=0.2, metavar="MS", help="duration of each step (default 0.2 ms)")
-    steps.add_argument("--recovery", type=float, default=40.0, metavar="MS", help="isometric hold after it (default 40 ms)")
-    steps.add_argument("--temperature", type=float, default=None, metavar="C", help="temperature in degC (default 1)")
+    steps.add_argument("--duration", type=_number("ms"), default=0.2, metavar="MS", help="duration of each step (default 0.2 ms)")
+    steps.add_argument("--recovery", type=_number("ms"), default=40.0, metavar="MS", help="isometric hold after it (default 40 ms)")
+    steps.add_argument("--temperature", type=_number("degC"), default=None, metavar="C", help="temperature in degC (default 1)")
     steps.add_argument("--csv", type=Path, metavar="FILE", help="write the table to FILE")
     add_parameter_options(steps)
 
@@ -71,46 +86,59 @@ def build_parser() -> argparse.ArgumentParser:
     rep.add_argument("--out", type=Path, default=Path("results"), metavar="DIR",
                      help="folder for fig_*.png/.svg/.csv, report.html and the decoding record (default: results)")
     rep.add_argument("--figure", nargs="+", metavar="N", help="only these figures, e.g. 4.2 5.1 (default: all 19)")
+    rep.add_argument("--progress", action="store_true",
+                     help="one line per figure and fit on stderr (on a terminal a progress line is always shown)")
     add_parameter_options(rep)
 
-    params = sub.add_parser("params", help="list the parameter set with units, sources and bounds")
+    params = sub.add_parser("params", help="list the parameter set (value, unit, source) and the derived isometric constants")
     add_parameter_options(params)
     add_fit_parser(sub)
+    parser.commands = {action.dest: action.help for action in sub._choices_actions}  # for plain `powerstroke`
     return parser
+
+
+def _overview(parser) -> str:
+    """Usage and one line per command: what plain `powerstroke` prints."""
+    width = max(map(len, parser.commands))
+    lines = [f"usage: {parser.prog} COMMAND [options]   ({parser.prog} COMMAND --help for its options)", "commands:"]
+    lines += [f"  {name:<{width}}  {text}" for name, text in parser.commands.items()]
+    return "\n".join(lines)
 
 
 def _run_steady(args) -> int:
     from .analysis.table import format_table, steady_table, write_csv
     from .model.steady import steady_state
+    from .output import Outputs, check_file_target
 
     p = parameters_from_args(args)
     velocities = np.array(args.velocity) if args.velocity else DEFAULT_SWEEP * p.V_m
-    for path in (args.csv, args.plot):
-        if path is not None and path.exists() and path.is_dir():
-            raise InputError(f"{path} is a directory; give a file name")
+    for option, path in (("--csv", args.csv), ("--plot", args.plot)):
+        if path is not None:
+            check_file_target(path, option)
     if args.plot is not None and args.plot.suffix.lower() not in (".png", ".svg", ".pdf"):
         raise InputError(f"--plot {args.plot}: the figure must end in .png, .svg or .pdf")
-    # Compute everything before writing anything, so a failure leaves no partial output.
+    if args.out is not None and args.out.exists() and not args.out.is_dir():
+        raise InputError(f"--out {args.out} exists and is not a directory")
+    # Compute everything before writing anything; Outputs leaves nothing new behind on a failure.
     s = steady_state(velocities, pca=args.pca, atp_mM=args.atp, sarcomere_length_um=args.sarcomere_length, params=p)
     columns, rows = steady_table(s)
-    targets = []
-    if args.out is not None:
-        if args.out.exists() and not args.out.is_dir():
-            raise InputError(f"--out {args.out} exists and is not a directory")
-        args.out.mkdir(parents=True, exist_ok=True)
-        targets = [args.out / "steady_state.csv", args.out / "force_velocity.png"]
-    csv_paths = [x for x in (args.csv, targets[0] if targets else None) if x is not None]
-    plot_paths = [x for x in (args.plot, targets[1] if targets else None) if x is not None]
-    for path in csv_paths:
-        write_csv(path, columns, rows)
-        print(f"wrote {path}")
-    if plot_paths:
-        from .figures.steady import plot_force_velocity
+    csv_paths = [] if args.csv is None else [args.csv]
+    plot_paths = [] if args.plot is None else [args.plot]
+    with Outputs() as out:
+        if args.out is not None:
+            folder = out.folder(args.out, "--out")
+            csv_paths.append(folder / "steady_state.csv")
+            plot_paths.append(folder / "force_velocity.png")
+        for path in csv_paths:
+            out.write(path, lambda tmp: write_csv(tmp, columns, rows))
+        if plot_paths:
+            from .figures.steady import plot_force_velocity
 
-        for path in plot_paths:
-            plot_force_velocity(s, path)
-            print(f"wrote {path}")
-    if not csv_paths and not plot_paths:
+            for path in plot_paths:
+                out.write(path, lambda tmp: plot_force_velocity(s, tmp))
+    for path in out.written:
+        print(f"wrote {path}")
+    if not out.written:
         print(format_table(columns, rows, SHOWN))
     if s.extrapolated.any():
         print(f"note: stretch faster than V_m = {p.V_m:g} um/s extrapolates the thesis's fits (column 'extrapolated')",
@@ -144,12 +172,16 @@ def _progress(done: float, total: float) -> None:
 def _run_steps(args) -> int:
     from .analysis.table import format_table, write_csv
     from .experiments import step_ladder
+    from .output import Outputs, check_file_target
 
     p = parameters_from_args(args)
+    if args.csv is not None:
+        check_file_target(args.csv, "--csv")
     columns, rows = step_ladder(args.amplitude, args.duration, recovery_ms=args.recovery,
                                 temperature_C=args.temperature, params=p)
     if args.csv is not None:
-        write_csv(args.csv, columns, rows)
+        with Outputs() as out:
+            out.write(args.csv, lambda tmp: write_csv(tmp, columns, rows))
         print(f"wrote {args.csv}")
     else:
         print(format_table(columns, rows))
@@ -160,11 +192,13 @@ def _run_reproduce(args) -> int:
     from .report import reproduce
 
     p = parameters_from_args(args)
-    show = sys.stderr.isatty()
+    show = sys.stderr.isatty()  # quiet in a pipe or a log unless --progress asks for lines
 
     def progress(what, done, total):
         if show:
             print(f"\r[{done}/{total}] {what:<12}", end="", file=sys.stderr, flush=True)
+        elif args.progress:
+            print(f"[{done}/{total}] {what}", file=sys.stderr, flush=True)
 
     r = reproduce(args.out, p, args.figure, progress)
     if show:
@@ -192,7 +226,11 @@ def _run_params(args) -> int:
 
 def main(argv: list[str] | None = None) -> int:
     try:
-        args = build_parser().parse_args(argv)
+        parser = build_parser()
+        args = parser.parse_args(argv)
+        if args.command is None:  # plain `powerstroke`: what it can do, not only what is missing
+            print(_overview(parser), file=sys.stderr)
+            return 2
         commands = {"steady": _run_steady, "run": _run_protocol, "steps": _run_steps, "reproduce": _run_reproduce,
                     "params": _run_params, "fit": run_fit}
         return commands[args.command](args)
@@ -200,7 +238,8 @@ def main(argv: list[str] | None = None) -> int:
         print(f"powerstroke: error: {err}", file=sys.stderr)
         return 2
     except OSError as err:
-        print(f"powerstroke: error: {err.strerror or err}: {err.filename}", file=sys.stderr)
+        where = f": {err.filename}" if err.filename else ""
+        print(f"powerstroke: error: {err.strerror or err}{where}", file=sys.stderr)
         return 2
 
 
