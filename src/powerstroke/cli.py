@@ -21,6 +21,13 @@ SHOWN = ["velocity [um/s]", "tension [T0]", "N_s [bridges]", "x_bar [nm]", "ener
 
 
 class _Parser(argparse.ArgumentParser):
+    def __init__(self, *args, **kwargs):
+        import re
+
+        super().__init__(*args, **kwargs)
+        # "-1e-3" is a value, not an option (argparse's own pattern knows only -1 and -1.5)
+        self._negative_number_matcher = re.compile(r"^-(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$")
+
     def error(self, message):  # one line, no usage dump
         raise InputError(message)
 

@@ -99,10 +99,10 @@ class Outputs:
                 moved.append((target, backup))
                 os.replace(tmp, target)
         except OSError as err:
-            for target, backup in reversed(moved):
-                _quietly(target.unlink, missing_ok=True)
+            for done, backup in reversed(moved):
+                _quietly(done.unlink, missing_ok=True)
                 if backup is not None:
-                    _quietly(os.replace, backup, target)
+                    _quietly(os.replace, backup, done)
             self._discard()
             raise _error(err, target, "cannot write") from None
         for _, backup in moved:
