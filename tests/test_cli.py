@@ -79,6 +79,10 @@ def test_run_writes_series_summary_and_figure(tmp_path):
     during = [float(r["tension [T0]"]) for r in rows if start <= float(r["time [ms]"]) <= start + 0.21]
     assert step["T1_T0"] == pytest.approx(min(during), rel=1e-5)  # the CSV keeps 6 significant digits
     assert 0.01 - 1e-4 <= step["T1_T0"] < 1.0
+    # two end tensions, named apart: the step's mean over its last 5 %, the run's last sample (= the CSV's last row)
+    assert "final_tension_T0_mean_last_5pct" in step and "final_tension_T0" not in step
+    assert set(summary["final"]) == {"tension_T0_last_sample", "N_s", "x_bar_nm"}
+    assert summary["final"]["tension_T0_last_sample"] == pytest.approx(float(rows[-1]["tension [T0]"]), rel=1e-5)
     assert (out / "tension_length.png").read_bytes()[:4] == b"\x89PNG"
     import pyarrow.parquet as pq
 
@@ -109,3 +113,117 @@ def test_steps_ladder_table(tmp_path):
     assert [float(r["amplitude [nm]"]) for r in rows] == [-2.0, 2.0]
     assert all(0.85 <= float(r["T2/T0"]) <= 1.2 for r in rows)  # FHS: T2 near T0 for small steps
     assert main(["steps", "--amplitude", "-2", "--duration", "9"]) == 2
+
+
+# ---- issue 14: the CLI cases -------------------------------------------------------------------
+
+NUMERIC = [  # every numeric option, with a valid rest of the command line and the unit it documents
+    (["steady", "--velocity"], "--velocity", " in um/s"),
+    (["steady", "--pca"], "--pca", ""),
+    (["steady", "--atp"], "--atp", " in mM"),
+    (["steady", "--sarcomere-length"], "--sarcomere-length", " in um"),
+    (["steps", "--amplitude"], "--amplitude", " in nm"),
+    (["steps", "--amplitude", "-2", "--duration"], "--duration", " in ms"),
+    (["steps", "--amplitude", "-2", "--recovery"], "--recovery", " in ms"),
+    (["steps", "--amplitude", "-2", "--temperature"], "--temperature", " in degC"),
+]
+
+
+@pytest.mark.parametrize("value", ["nan", "inf", "-inf", "NaN", "1e999"])
+@pytest.mark.parametrize("argv, option, unit", NUMERIC, ids=[n[1] for n in NUMERIC])
+def test_nan_and_infinity_are_refused_in_every_numeric_option(argv, option, unit, value, capsys, tmp_path,
+                                                              monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    assert main([*argv, value, "--csv", "out.csv"]) == 2
+    err = capsys.readouterr().err
+    assert err == f"powerstroke: error: argument {option}: expected a finite number{unit}, got {value!r}\n"
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_the_reported_nan_recovery_is_one_line(capsys):
+    """Was a 23-line traceback ending in numpy's 'negative dimensions not allowed'."""
+    assert main(["steps", "--amplitude", "-2", "--recovery", "nan"]) == 2
+    assert capsys.readouterr().err == "powerstroke: error: argument --recovery: expected a finite number in ms, got 'nan'\n"
+
+
+def test_velocity_with_a_unit_and_its_errors_have_one_prefix(capsys):
+    assert main(["steady", "--velocity", "1 N"]) == 2
+    assert capsys.readouterr().err == ("powerstroke: error: argument --velocity: '1 N' has the wrong dimension; "
+                                       "expected a quantity convertible to nm/ms\n")
+    assert main(["steady", "--velocity", "nan um/s"]) == 2
+    assert capsys.readouterr().err == "powerstroke: error: argument --velocity: expected a finite number in um/s, got 'nan um/s'\n"
+
+
+def test_negative_numbers_in_e_notation_are_values(capsys):
+    assert main(["steady", "--velocity", "-1e-3", "-2e-3"]) == 0
+    out = capsys.readouterr().out.splitlines()
+    assert [float(line.split()[0]) for line in out[1:]] == [-1e-3, -2e-3]
+
+
+def test_plain_powerstroke_lists_the_commands(capsys):
+    from powerstroke.cli import build_parser
+
+    assert main([]) == 2
+    captured = capsys.readouterr()
+    lines = captured.err.splitlines()
+    assert captured.out == "" and lines[0].startswith("usage: powerstroke COMMAND")
+    commands = build_parser().commands
+    assert set(commands) == {"steady", "run", "steps", "reproduce", "params", "fit"}
+    for name, text in commands.items():  # one line each: the name and its whole description
+        assert sum(line.split()[:1] == [name] and line.rstrip().endswith(text) for line in lines) == 1
+
+
+def test_reproduce_progress_lines_and_a_figure_without_checks(tmp_path, capsys):
+    """Quiet when stderr is not a terminal; --progress gives one line per step. Fig. 4.7 has no checks:
+    0 of each, not the steady checks' fallback."""
+    assert main(["reproduce", "--out", str(tmp_path / "a"), "--figure", "4.7"]) == 0
+    captured = capsys.readouterr()
+    assert captured.err == ""
+    assert "predictions and data: 0 pass, 0 fail, 0 known failures, 0 known failures now pass" in captured.out
+    assert "(not counted as reproduced): 0 pass, 0 fail, 0 known failures" in captured.out
+    assert main(["reproduce", "--out", str(tmp_path / "b"), "--figure", "4.7", "--progress"]) == 0
+    assert capsys.readouterr().err.splitlines() == ["[0/1] Fig. 4.7", "[1/1] checks"]
+
+
+def test_params_help_promises_only_what_params_prints(capsys):
+    with pytest.raises(SystemExit):
+        main(["params", "--help"])
+    help_text = " ".join(capsys.readouterr().out.split()).lower()
+    assert main(["params"]) == 0
+    printed = capsys.readouterr().out.lower()
+    for word in ("unit", "source", "bound", "derived"):
+        if word in help_text:
+            assert word in printed, f"params --help promises {word!r}"
+
+
+def test_readme_command_table_matches_the_parsers():
+    """Each README row names the same options as the command's parser, bracketed exactly when optional."""
+    import re
+    from pathlib import Path
+
+    from powerstroke.cli import build_parser
+
+    choices = build_parser()._subparsers._group_actions[0].choices
+    rows = re.findall(r"^\| `powerstroke (\w+)([^`]*)` \|", Path("README.md").read_text(), flags=re.M)
+    assert {name for name, _ in rows} == set(choices)
+    common = {"-h", "--help", "--params", "--set"}  # documented once, below the table
+    for name, usage in rows:
+        readme = {opt: bracket == "[" for bracket, opt in re.findall(r"(\[?)(--[a-z-]+)", usage)}
+        parser = {opt: not action.required for action in choices[name]._actions
+                  for opt in action.option_strings if opt not in common}
+        assert readme == parser, name
+
+
+def test_run_plot_zooms_on_each_length_step(monkeypatch, tmp_path):
+    import matplotlib.figure
+
+    from powerstroke.figures.transient import plot_run
+    from powerstroke.protocols.schema import Activate, LengthStep, Protocol
+    from powerstroke.simulation import simulate
+
+    titles = []
+    monkeypatch.setattr(matplotlib.figure.Figure, "savefig",
+                        lambda fig, path, **kw: titles.extend(ax.get_title() for ax in fig.axes))
+    result = simulate(Protocol(steps=(Activate(30.0), LengthStep(-2.0, 0.2, 5.0), LengthStep(1.0, 1.0, 5.0))))
+    plot_run(result, tmp_path / "x.png")
+    assert [t for t in titles if t.startswith("step")] == ["step 2: -2 nm in 0.2 ms", "step 3: +1 nm in 1 ms"]

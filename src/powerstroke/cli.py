@@ -25,8 +25,9 @@ class _Parser(argparse.ArgumentParser):
         import re
 
         super().__init__(*args, **kwargs)
-        # "-1e-3" is a value, not an option (argparse's own pattern knows only -1 and -1.5)
-        self._negative_number_matcher = re.compile(r"^-(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$")
+        # "-1e-3" (and "-inf", to be refused as a value) is a value, not an option: argparse's own
+        # pattern knows only -1 and -1.5
+        self._negative_number_matcher = re.compile(r"^-((\d+\.?\d*|\.\d+)([eE][+-]?\d+)?|inf|infinity|nan)$", re.I)
 
     def error(self, message):  # one line, no usage dump
         raise InputError(message)
