@@ -145,3 +145,29 @@ def test_an_error_that_is_not_an_oserror_also_leaves_nothing(tmp_path):
             out.write(folder / "a.txt", lambda tmp: tmp.write_text("a"))
             1 / 0
     assert tree(tmp_path) == set()
+
+
+def test_a_pipe_is_written_directly_and_stays_a_pipe(tmp_path, capsys):
+    """`--csv /dev/stdout` and the like: nothing can be renamed onto a pipe or device."""
+    import stat
+    import threading
+
+    pipe = tmp_path / "pipe"
+    os.mkfifo(pipe)
+    got = []
+    reader = threading.Thread(target=lambda: got.append(pipe.read_text()), daemon=True)
+    reader.start()
+    assert main(["steady", "--velocity", "0", "--csv", str(pipe)]) == 0
+    reader.join(timeout=60)
+    assert got and got[0].startswith("velocity [um/s],")
+    assert stat.S_ISFIFO(pipe.stat().st_mode) and tree(tmp_path) == {"pipe"}
+
+
+def test_a_symbolic_link_keeps_pointing_at_the_new_file(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    Path("data").mkdir()
+    Path("data/table.csv").write_text("old")
+    Path("link.csv").symlink_to("data/table.csv")
+    assert main(["steady", "--velocity", "0", "--csv", "link.csv"]) == 0
+    assert Path("link.csv").is_symlink() and Path("data/table.csv").read_text().startswith("velocity [um/s],")
+    assert tree(tmp_path) == {"data", str(Path("data/table.csv")), "link.csv"}

@@ -37,6 +37,7 @@ class Outputs:
         self._staged: list[tuple[Path, Path]] = []  # (temporary, target)
         self._created: list[Path] = []  # folders made by this command, parents first
         self._staging: list[Path] = []  # the hidden folders holding the temporary files
+        self._names: list[Path] = []  # the targets as the user named them, in order
         self.written: list[Path] = []
 
     def temporary(self, target: Path) -> Path:
@@ -70,8 +71,17 @@ class Outputs:
         """Call ``writer`` with the temporary path(s) of ``targets``; they move into place at the end."""
         many = isinstance(targets, (list, tuple))
         targets = [Path(t) for t in (targets if many else [targets])]
-        temporaries = [self.temporary(t) for t in targets]
-        self._staged.extend(zip(temporaries, targets))
+        self._names.extend(targets)
+        if not many and targets[0].exists() and not targets[0].is_file():
+            try:  # /dev/stdout, a pipe: nothing can be renamed onto it, so it is written directly
+                writer(targets[0])
+            except OSError as err:
+                raise _error(err, targets[0], "cannot write") from None
+            return
+        # a symbolic link keeps pointing at the new file: it is the file linked to that is replaced
+        places = [Path(os.path.realpath(t)) if t.is_symlink() else t for t in targets]
+        temporaries = [self.temporary(t) for t in places]
+        self._staged.extend(zip(temporaries, places))
         try:
             writer(temporaries if many else temporaries[0])
         except OSError as err:  # name the user's file, never the temporary one
@@ -109,7 +119,7 @@ class Outputs:
             if backup is not None:
                 _quietly(backup.unlink, missing_ok=True)
         self._discard(keep_folders=True)
-        self.written = [target for _, target in self._staged]
+        self.written = list(self._names)
 
     def _discard(self, keep_folders: bool = False) -> None:
         for tmp, _ in self._staged:
