@@ -12,8 +12,6 @@ import pytest
 from powerstroke import output
 from powerstroke.cli import main
 
-RELEASE = "examples/protocols/step_release_0p2ms.toml"
-
 
 def tree(root: Path) -> set[str]:
     """Every path under ``root``, hidden ones included (a stray temporary would show here)."""
@@ -46,7 +44,9 @@ def test_steady_out_on_a_full_disk_leaves_nothing(tmp_path, monkeypatch, capsys)
 
 
 def test_run_out_on_a_full_disk_leaves_nothing(tmp_path, monkeypatch, capsys):
-    protocol = Path(RELEASE).resolve()
+    protocol = tmp_path.parent / f"{tmp_path.name}.toml"  # a short run (the written files are what is tested)
+    protocol.write_text('[[step]]\nkind = "activate"\nduration = "5 ms"\n'
+                        '[[step]]\nkind = "length_step"\namplitude = "-2 nm"\nduration = "0.2 ms"\nrecovery = "2 ms"\n')
     monkeypatch.chdir(tmp_path)
     full_disk_on_savefig(monkeypatch)
     assert main(["run", str(protocol), "--out", "run"]) == 2
