@@ -171,3 +171,10 @@ def test_a_symbolic_link_keeps_pointing_at_the_new_file(tmp_path, monkeypatch):
     assert main(["steady", "--velocity", "0", "--csv", "link.csv"]) == 0
     assert Path("link.csv").is_symlink() and Path("data/table.csv").read_text().startswith("velocity [um/s],")
     assert tree(tmp_path) == {"data", str(Path("data/table.csv")), "link.csv"}
+
+
+def test_the_same_file_named_twice_is_written_once(tmp_path, capsys):
+    out = tmp_path / "r"
+    out.mkdir()
+    assert main(["steady", "--velocity", "0", "--out", str(out), "--csv", str(out / "steady_state.csv")]) == 0
+    assert tree(tmp_path) == {"r", str(Path("r/steady_state.csv")), str(Path("r/force_velocity.png"))}

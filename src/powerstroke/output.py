@@ -81,7 +81,8 @@ class Outputs:
         # a symbolic link keeps pointing at the new file: it is the file linked to that is replaced
         places = [Path(os.path.realpath(t)) if t.is_symlink() else t for t in targets]
         temporaries = [self.temporary(t) for t in places]
-        self._staged.extend(zip(temporaries, places))
+        staged = {target for _, target in self._staged}  # the same file named twice is moved once
+        self._staged.extend((tmp, t) for tmp, t in zip(temporaries, places) if t not in staged)
         try:
             writer(temporaries if many else temporaries[0])
         except OSError as err:  # name the user's file, never the temporary one
