@@ -2,10 +2,9 @@
 
 Every command writes through ``Outputs``: each file goes first to a temporary file beside its
 target (in a hidden folder there) and is renamed into place only when every file of the command
-has been written. On
-any failure the temporary files, the folders the command created and the files it had already
-moved are removed (files it replaced are restored), so nothing new is left behind; the error
-names the user's path, never a temporary one.
+has been written. On any failure the temporary files, the folders the command created and the
+files it had already moved are removed (files it replaced are restored), so nothing new is left
+behind; the error names the user's path, never a temporary one.
 """
 
 from __future__ import annotations
@@ -71,7 +70,7 @@ class Outputs:
         """Call ``writer`` with the temporary path(s) of ``targets``; they move into place at the end."""
         many = isinstance(targets, (list, tuple))
         targets = [Path(t) for t in (targets if many else [targets])]
-        self._names.extend(targets)
+        self._names.extend(t for t in targets if t not in self._names)
         if not many and targets[0].exists() and not targets[0].is_file():
             try:  # /dev/stdout, a pipe: nothing can be renamed onto it, so it is written directly
                 writer(targets[0])
