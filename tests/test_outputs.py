@@ -178,3 +178,24 @@ def test_the_same_file_named_twice_is_written_once(tmp_path, capsys):
     out.mkdir()
     assert main(["steady", "--velocity", "0", "--out", str(out), "--csv", str(out / "steady_state.csv")]) == 0
     assert tree(tmp_path) == {"r", str(Path("r/steady_state.csv")), str(Path("r/force_velocity.png"))}
+
+
+def test_fit_out_leaves_nothing_on_a_full_disk(tmp_path, monkeypatch, capsys):
+    """fit --out writes four files; a full disk at the last of them leaves none, and names the user's path."""
+    monkeypatch.chdir(tmp_path)
+
+    def savefig(self, fname, *a, **k):
+        Path(fname).write_bytes(b"partial")
+        raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
+    monkeypatch.setattr(matplotlib.figure.Figure, "savefig", savefig)
+    assert main(["fit", "force-length", "--out", "fits"]) == 2
+    err = capsys.readouterr().err
+    assert err == f"powerstroke: error: cannot write {Path('fits/residuals_force-length.png')}: No space left on device\n"
+    assert list(tmp_path.rglob("*")) == []
+
+
+def test_fit_out_writes_its_four_files(tmp_path):
+    assert main(["fit", "force-length", "--out", str(tmp_path / "f")]) == 0
+    assert sorted(p.name for p in (tmp_path / "f").iterdir()) == sorted(
+        ["fit_force-length.json", "residuals_force-length.csv", "residuals_force-length.png",
+         "parameters_force-length.toml"])

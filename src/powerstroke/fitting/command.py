@@ -98,10 +98,14 @@ def run_fit(args) -> int:
         print(format_result(result, group))
         print()
     if args.out is not None and results:
-        args.out.mkdir(parents=True, exist_ok=True)
-        for group, result in results:
-            for path in write_result(result, args.out):
-                print(f"wrote {path}")
+        from ..output import Outputs
+
+        with Outputs() as out:  # every file of every group, or none
+            folder = out.folder(args.out, "--out")
+            for group, result in results:
+                write_result(result, folder, out)
+        for path in out.written:
+            print(f"wrote {path}")
     return status
 
 
@@ -174,16 +178,23 @@ def _num(value: float) -> str:
 # files
 # --------------------------------------------------------------------------------------------
 
-def write_result(r: FitResult, folder: Path) -> list[Path]:
-    """Write the four files of one fit into ``folder``; returns their paths."""
+def write_result(r: FitResult, folder: Path, out=None) -> list[Path]:
+    """Write the four files of one fit into ``folder`` (through ``out``, an output.Outputs, or
+    atomically on their own); returns their paths."""
+    from ..output import Outputs
+
+    if out is None:
+        with Outputs() as own:
+            write_result(r, folder, own)
+        return own.written
     folder = Path(folder)
     stem = r.group or "fit"
     paths = [folder / f"fit_{stem}.json", folder / f"residuals_{stem}.csv",
              folder / f"residuals_{stem}.png", folder / f"parameters_{stem}.toml"]
-    paths[0].write_text(json.dumps(r.as_dict(), indent=2) + "\n")
-    write_residuals_csv(r, paths[1])
-    plot_residuals(r, paths[2])
-    paths[3].write_text(parameter_file_text(r))
+    out.write(paths[0], lambda tmp: tmp.write_text(json.dumps(r.as_dict(), indent=2) + "\n"))
+    out.write(paths[1], lambda tmp: write_residuals_csv(r, tmp))
+    out.write(paths[2], lambda tmp: plot_residuals(r, tmp))
+    out.write(paths[3], lambda tmp: tmp.write_text(parameter_file_text(r)))
     return paths
 
 
