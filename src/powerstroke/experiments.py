@@ -16,7 +16,7 @@ from scipy.optimize import brentq
 from .analysis.transients import t1_t2
 from .errors import InputError, NumericalError, OutsideModelError
 from .parameters import THESIS, ParameterSet
-from .protocols.limits import length_step_problem
+from .protocols.limits import length_step_problem, temperature_problem
 from .protocols.loader import HALF_SARCOMERE_NM
 from .protocols.schema import Activate, Hold, LengthStep, LoadClamp, Protocol, Ramp
 from .simulation import simulate
@@ -29,8 +29,10 @@ CACHE_SIZE = 1024  #: runs kept in memory; a step run with 40 ms of recovery is 
 
 
 def _check_temperature(temperature: float) -> None:
-    if not -5.0 <= temperature <= 40.0:
-        raise InputError(f"--temperature {temperature:g} C is outside the allowed range [-5, 40] C")
+    """The protocols' one temperature range (protocols.limits.TEMPERATURE_RANGE_C), named as the option."""
+    problem = temperature_problem(temperature)
+    if problem:
+        raise InputError(f"--{problem}")
 
 
 @lru_cache(maxsize=CACHE_SIZE)
