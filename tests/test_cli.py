@@ -227,3 +227,10 @@ def test_run_plot_zooms_on_each_length_step(monkeypatch, tmp_path):
     result = simulate(Protocol(steps=(Activate(30.0), LengthStep(-2.0, 0.2, 5.0), LengthStep(1.0, 1.0, 5.0))))
     plot_run(result, tmp_path / "x.png")
     assert [t for t in titles if t.startswith("step")] == ["step 2: -2 nm in 0.2 ms", "step 3: +1 nm in 1 ms"]
+
+
+def test_steps_refuses_a_temperature_the_model_was_not_identified_at(capsys):
+    """The temperature model (Sc1, Sc2) was identified between 1 and 8.1 C (Sec. 5.3.3); 20 C is refused."""
+    assert main(["steps", "--amplitude", "-2", "--duration", "0.2", "--temperature", "20"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "--temperature 20 degC is outside the allowed range [0, 10] degC" in err
