@@ -5,16 +5,35 @@
     >>> s.tension / ps.THESIS.T0                 # relative tension
 """
 
+from importlib import import_module
+
 from .errors import InputError, NumericalError, ParameterError, PowerstrokeError
-from .model import Conditions, SteadyState, isometric_constants, steady_state
-from .parameters import THESIS, ParameterSet, thesis_parameters
-from .protocols import load_protocol
-from .simulation import SimulationResult, simulate
 
 __version__ = "0.1.0"
+
+# The rest is imported on first use (PEP 562): numpy, numba, scipy and pint cost about a second
+# together, and `import powerstroke` or `powerstroke --help` need none of them.
+_LAZY = {
+    "Conditions": ".model", "SteadyState": ".model", "isometric_constants": ".model", "steady_state": ".model",
+    "THESIS": ".parameters", "ParameterSet": ".parameters", "thesis_parameters": ".parameters",
+    "load_protocol": ".protocols",
+    "SimulationResult": ".simulation", "simulate": ".simulation",
+}
 
 __all__ = [
     "THESIS", "Conditions", "InputError", "NumericalError", "ParameterError", "ParameterSet",
     "PowerstrokeError", "SimulationResult", "SteadyState", "isometric_constants", "load_protocol", "simulate",
     "steady_state", "thesis_parameters",
 ]
+
+
+def __getattr__(name: str):
+    if name not in _LAZY:
+        raise AttributeError(f"module 'powerstroke' has no attribute {name!r}")
+    value = getattr(import_module(_LAZY[name], __name__), name)
+    globals()[name] = value  # the next access is a plain lookup
+    return value
+
+
+def __dir__():
+    return sorted(set(globals()) | set(_LAZY))

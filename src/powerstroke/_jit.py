@@ -9,6 +9,10 @@ numba does not notice when a function *called by* a cached one changes, so the d
 kept in a folder keyed by a hash of powerstroke's compiled sources: any change to them starts a
 fresh cache, never a stale one. The folders of older sources are pruned: the KEEP_CACHES most
 recently used stay (several installed versions may share the cache root).
+
+Compiling the entry points takes about 20 s (measured 16 s on a 2-core machine), once per
+environment and version; the first compilation in a process says so on stderr, once, so that a
+first run does not look hung (set POWERSTROKE_QUIET_COMPILE=1 to silence it).
 """
 
 from __future__ import annotations
@@ -21,6 +25,7 @@ from pathlib import Path
 
 _COMPILED_SOURCES = ("model/transient.py", "simulation/compiled.py", "_jit.py")
 KEEP_CACHES = 3  #: numba cache folders kept under the cache root, most recently used first
+COMPILE_SECONDS = 20  #: what the first-run notice announces (all entry points; measured 16 s)
 
 
 def _cache_dir() -> Path:
@@ -57,8 +62,40 @@ if "numba" not in sys.modules and "NUMBA_CACHE_DIR" not in os.environ:
 
 try:
     from numba import njit as _numba_njit
+    from numba.core import event as _numba_event
 except ImportError:  # pragma: no cover - numba is a dependency; this keeps the code importable
     _numba_njit = None
+
+_CACHED: set = set()  #: the python functions of the njit_cached entry points
+
+
+def compile_notice() -> str:
+    """The one line said on stderr before the first compilation in a process."""
+    where = os.environ.get("NUMBA_CACHE_DIR", "numba's cache")
+    return (f"powerstroke: compiling the model for this environment, once (about {COMPILE_SECONDS} s); "
+            f"later runs load it from {where}")
+
+
+if _numba_njit is not None:
+
+    class _FirstCompile(_numba_event.Listener):
+        """Says compile_notice() when a cached entry point misses the disk cache (numba fires
+        "numba:compile" only on a miss); once per process."""
+
+        said = False
+
+        def on_start(self, event):
+            dispatcher = (event.data or {}).get("dispatcher")
+            if self.said or getattr(dispatcher, "py_func", None) not in _CACHED:
+                return
+            self.said = True
+            if not os.environ.get("POWERSTROKE_QUIET_COMPILE"):
+                print(compile_notice(), file=sys.stderr, flush=True)
+
+        def on_end(self, event):
+            pass
+
+    _numba_event.register("numba:compile", _FirstCompile())
 
 
 #: Division by zero gives inf/nan instead of raising ZeroDivisionError from inside compiled code:
@@ -84,4 +121,7 @@ def python_function(fn):
 
 def njit_cached(fn):
     """Compile an entry point in nopython mode and cache it on disk (see the module docstring)."""
-    return fn if _numba_njit is None else _numba_njit(cache=True, **_OPTIONS)(fn)
+    if _numba_njit is None:
+        return fn
+    _CACHED.add(fn)
+    return _numba_njit(cache=True, **_OPTIONS)(fn)

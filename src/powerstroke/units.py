@@ -11,11 +11,13 @@ table column names its unit on the way out. Nothing inside the model converts un
 
 from __future__ import annotations
 
+import sys
 from functools import lru_cache
 
-import pint
+from .errors import InputError, ParameterError
 
-from .errors import ParameterError
+# pint is imported on first use (a quantity string to parse): it costs 0.2 s, and most of
+# powerstroke's values arrive pre-converted (the thesis parameter set) or as plain numbers.
 
 INTERNAL = {
     "length": "nm",
@@ -29,7 +31,10 @@ INTERNAL = {
 
 
 @lru_cache(maxsize=1)
-def registry() -> pint.UnitRegistry:
+def registry():
+    """The one pint.UnitRegistry of powerstroke (pint is imported here, on first use)."""
+    import pint
+
     return pint.UnitRegistry()
 
 
@@ -39,7 +44,6 @@ def to_internal(text: str | float | int, unit: str, name: str) -> float:
     A bare number is accepted only for dimensionless parameters (``unit`` of "" or "1").
     Raises ParameterError naming the parameter and the allowed dimension.
     """
-    ureg = registry()
     dimensionless = unit in ("", "1", "rad")
     if isinstance(text, bool):
         raise ParameterError(f"{name}: expected a quantity in {unit or 'dimensionless'}, got a boolean")
@@ -50,6 +54,9 @@ def to_internal(text: str | float | int, unit: str, name: str) -> float:
                 "accepted for dimensionless parameters"
             )
         return float(text)
+    import pint
+
+    ureg = registry()
     try:
         quantity = _parse(ureg, str(text).strip())
     except Exception:
@@ -68,9 +75,27 @@ def to_internal(text: str | float | int, unit: str, name: str) -> float:
         ) from None
 
 
-def _parse(ureg: pint.UnitRegistry, text: str):
+def _parse(ureg, text: str):
+    import pint
+
     try:
         return ureg.Quantity(text)
     except pint.errors.OffsetUnitCalculusError:  # "8.1 degC": number and offset unit, not a product
         number, _, unit = text.partition(" ")
         return ureg.Quantity(float(number), unit.strip())
+
+
+def from_quantity(value, unit: str, name: str):
+    """``value`` in the internal ``unit`` if it is a pint Quantity (of any registry), else unchanged.
+
+    The library's functions take plain numbers in internal units; a Quantity is converted
+    rather than stripped to its magnitude (which would read 1 mm/s as 1 um/s). A Quantity of the
+    wrong dimension raises InputError naming ``name``.
+    """
+    pint = sys.modules.get("pint")  # no pint imported: value cannot be a pint Quantity
+    if pint is None or not isinstance(value, pint.Quantity):
+        return value
+    try:
+        return value.to(unit).magnitude
+    except pint.DimensionalityError:
+        raise InputError(f"{name}: {value:~} has the wrong dimension; expected a quantity convertible to {unit}") from None

@@ -96,13 +96,11 @@ def write_csv(fig: FigureData, path: Path, header: dict[str, str]) -> None:
 
 def draw(fig: FigureData, stem: Path) -> list[Path]:
     """PNG and SVG of the figure at ``stem``.png / .svg."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from matplotlib.figure import Figure  # no pyplot: the caller's backend stays theirs
 
     n = len(fig.panels)
-    mfig, axes = plt.subplots(n, 1, figsize=(6.4, 4.6 * n), squeeze=False)
+    mfig = Figure(figsize=(6.4, 4.6 * n))
+    axes = mfig.subplots(n, 1, squeeze=False)
     labels = [[s.label for s in panel.series] for panel in fig.panels]
     for i, (ax, panel) in enumerate(zip(axes[:, 0], fig.panels)):
         for s in panel.series:
@@ -130,5 +128,4 @@ def draw(fig: FigureData, stem: Path) -> list[Path]:
     paths = [stem.with_suffix(".png"), stem.with_suffix(".svg")]
     mfig.savefig(paths[0], dpi=110, bbox_inches="tight")
     mfig.savefig(paths[1], bbox_inches="tight")
-    plt.close(mfig)
     return paths

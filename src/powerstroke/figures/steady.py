@@ -12,15 +12,13 @@ from ..model.steady import SteadyState
 
 
 def plot_force_velocity(s: SteadyState, path: str | Path) -> None:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from matplotlib.figure import Figure  # no pyplot: the caller's backend stays theirs
 
     p = s.params
     iso = isometric_constants(p)
     u = s.velocity / p.V_m
-    fig, (ax_t, ax_e) = plt.subplots(2, 1, figsize=(6, 7), sharex=True)
+    fig = Figure(figsize=(6, 7))
+    ax_t, ax_e = fig.subplots(2, 1, sharex=True)
     ax_t.plot(u, s.tension / p.T0, "k-", label="powerstroke, Eq. 3.3")
     short = np.linspace(0, 1, 50)
     ax_t.plot(-short, hill_tension(short), "o", ms=3, color="tab:blue", label="Hill (1938), a/T0 = 0.18")
@@ -39,4 +37,3 @@ def plot_force_velocity(s: SteadyState, path: str | Path) -> None:
     )
     fig.tight_layout()
     fig.savefig(path, dpi=120)
-    plt.close(fig)

@@ -6,12 +6,10 @@ from pathlib import Path
 
 
 def plot_run(result, path: str | Path) -> None:
-    import matplotlib
+    from matplotlib.figure import Figure  # no pyplot: the caller's backend stays theirs
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    fig, (ax_t, ax_l) = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
+    fig = Figure(figsize=(7, 6))
+    ax_t, ax_l = fig.subplots(2, 1, sharex=True)
     ax_t.plot(result.t, result.tension / result.T0, "k-", lw=1)
     ax_t.set_ylabel("tension / T0")
     ax_l.plot(result.t, result.length, "k-", lw=1)
@@ -24,4 +22,3 @@ def plot_run(result, path: str | Path) -> None:
     fig.suptitle(f"{title} ({result.protocol.temperature_C:g} C)", fontsize=10)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
-    plt.close(fig)

@@ -213,12 +213,10 @@ def _toml_value(value: float, unit: str) -> str:
 
 
 def plot_residuals(r: FitResult, path: Path) -> None:
-    import matplotlib
+    from matplotlib.figure import Figure  # no pyplot: the caller's backend stays theirs
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    fig, (ax_fit, ax_res) = plt.subplots(2, 1, figsize=(6.5, 6.5), sharex=True)
+    fig = Figure(figsize=(6.5, 6.5))
+    ax_fit, ax_res = fig.subplots(2, 1, sharex=True)
     series = list(dict.fromkeys(r.labels))
     for k, label in enumerate(series):
         mask = np.array([lab == label for lab in r.labels])
@@ -238,4 +236,3 @@ def plot_residuals(r: FitResult, path: Path) -> None:
     ax_fit.set_title(f"fit {r.group}: {', '.join(r.names)}", fontsize=9)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
-    plt.close(fig)

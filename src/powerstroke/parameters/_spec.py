@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
 from types import MappingProxyType
 
@@ -47,11 +47,14 @@ class ParameterSet:
 
     Read a value as an attribute (``p.V_m``); make a variant with ``replace`` (internal
     units, already converted) or ``with_quantities`` (user text with units). Nothing mutates.
+    ``check``, if given, is called with the values and raises ParameterError for a combination
+    the model cannot use (each value within its bounds, together singular); variants keep it.
     """
 
-    __slots__ = ("_specs", "_values", "name")
+    __slots__ = ("_specs", "_values", "name", "_check")
 
-    def __init__(self, specs: Iterable[Parameter], values: Mapping[str, float] | None = None, name: str = ""):
+    def __init__(self, specs: Iterable[Parameter], values: Mapping[str, float] | None = None, name: str = "",
+                 check: Callable[[Mapping[str, float]], None] | None = None):
         specs = {s.name: s for s in specs}
         values = dict(values) if values is not None else {n: s.value for n, s in specs.items()}
         missing = specs.keys() - values.keys()
@@ -64,6 +67,9 @@ class ParameterSet:
         object.__setattr__(self, "_specs", MappingProxyType(specs))
         object.__setattr__(self, "_values", MappingProxyType({k: float(values[k]) for k in specs}))
         object.__setattr__(self, "name", name)
+        object.__setattr__(self, "_check", check)
+        if check is not None:
+            check(self._values)
 
     def __getattr__(self, key: str) -> float:
         try:
@@ -96,7 +102,7 @@ class ParameterSet:
             if key not in self._specs:
                 raise ParameterError(unknown_parameter_message(key, self._specs))
         merged = {**self._values, **{k: float(v) for k, v in values.items()}}
-        return ParameterSet(self._specs.values(), merged, name if name is not None else self.name + "*")
+        return ParameterSet(self._specs.values(), merged, name if name is not None else self.name + "*", self._check)
 
     def with_quantities(self, quantities: Mapping[str, str | float], origin: str = "") -> "ParameterSet":
         """A variant from user-written quantities, e.g. ``{"V_m": "2.1 um/s"}``.

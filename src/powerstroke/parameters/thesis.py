@@ -11,7 +11,9 @@ Internal units: nm, ms, pN, rad; concentrations in mM; F and G in 1/ms.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 
+from ..errors import ParameterError
 from ._spec import Parameter, ParameterSet
 
 INF = math.inf
@@ -54,7 +56,9 @@ SPECS: tuple[Parameter, ...] = (
     P("A63", "10e6 s/m", "ms/nm", "Eq. 4.41, Sec. 4.5.3 (fitted)", (0, 1e3), "numerator slope of A42 during stretch"),
     P("A64", "6.5e6 s/m", "ms/nm", "Eq. 4.41, Sec. 4.5.3 (fitted)", (0, 1e3), "denominator slope of A42 during stretch"),
     P("A65", "-0.001 rad/nm", "rad/nm", "Eq. 4.42, Sec. 4.5.3", (-10, 0), "slope of theta_dot beyond the critical stretch rate", "-0.001 nm^-1"),
-    P("A66", "0.033 um/s", "nm/ms", "Eq. 4.42, Sec. 4.5.3", (0, 10), "critical stretch rate where the regime switches to Eq. 4.42"),
+    # A66 > 0: at 0, Eq. 4.42 makes theta_dot 0 at v_a = 0 and the isometric x_bar 0/0; below
+    # 0.38 um/s = A12/|A13|, where the denominator of Eq. 4.43, used up to A66, reaches 0
+    P("A66", "0.033 um/s", "nm/ms", "Eq. 4.42, Sec. 4.5.3", (1e-4, 0.3), "critical stretch rate where the regime switches to Eq. 4.42"),
     P("theta_d", "45 rad/s", "rad/ms", "Eq. 4.32, Sec. 4.5.3", (1e-4, 10), "angular velocity of forcibly detached heads"),
     P("delta_d", "4.37 nm", "nm", "Eq. 4.32 (not printed; identified by fitting.identify_delta_d: E(0.8 V_m) = E0)", (0.1, 100), "distance between actin sites a detached head can reach"),
     # --- actomyosin cycle, Eqs. 4.27-4.33 ---
@@ -64,9 +68,11 @@ SPECS: tuple[Parameter, ...] = (
     P("P_ha", "2.94e-6 pN*m/s", "pN*nm/ms", "Eq. 3.9, 4.29, Sec. 4.5.2 (fitted; printed P_wh)", (1e-6, 1e3), "heat conversion rate after the strong state"),
     P("A61", "4.25e3 s^2/m", "ms^2/nm", "Eq. 4.33, Sec. 4.5.2 (fitted)", (0, 1e3), "reduction of N_am with |v_a|"),
     # --- explicit transition rates, Eqs. 4.43-4.46 (printed micro-units read as SI) ---
+    # A12 >= 0.04: the denominator A12 + A13 v_a of Eq. 4.43 must stay positive up to A66
+    # (A12 > |A13| A66 = 0.034 with the thesis's A13, A66)
     P("A10", "-17.77 1/um", "1/nm", "Eq. 4.43, Sec. 4.5.4", (-INF, INF), "F numerator, linear"),
     P("A11", "-6.3e12 s/m^2", "ms/nm^2", "Eq. 4.43, Sec. 4.5.4", (-INF, INF), "F numerator, quadratic"),
-    P("A12", "0.396", "", "Eq. 4.43, Sec. 4.5.4", (1e-6, INF), "F denominator constant (F(0) = A17/A12)"),
+    P("A12", "0.396", "", "Eq. 4.43, Sec. 4.5.4", (0.04, INF), "F denominator constant (F(0) = A17/A12)"),
     P("A13", "-1.042e6 s/m", "ms/nm", "Eq. 4.43, Sec. 4.5.4", (-INF, INF), "F denominator slope"),
     P("A14", "-20.857 1/um", "1/nm", "Eq. 4.44, Sec. 4.5.4", (-INF, INF), "G numerator slope"),
     P("A15", "0.143", "", "Eq. 4.44, Sec. 4.5.4", (1e-6, INF), "G denominator constant (G(0) = A17/A15)"),
@@ -91,8 +97,9 @@ SPECS: tuple[Parameter, ...] = (
     # docs/thesis-decoding.md section 11); the printed readings are kept in `printed`. A94 >= 0:
     # with A94 < 0, D = 1 - phi theta' falls below 1 during a stretch, x_bar outruns the filaments,
     # and after a 1.5 nm stretch in 0.01 ms it passes the top of the steady curve and never returns.
+    # A93 > 0: the gate e^(-A93 v^2) must open at some speed (the pole refusal divides by A93).
     P("A92", "-1.229e4 ms^2", "ms^2", "Eq. 5.10, Sec. 5.2 (re-identified)", (-1e9, 1e9), "phi: rapid-phase term, lengthening", "3e-3 s^2"),
-    P("A93", "1e16 s^2/m^2", "ms^2/nm^2", "Eq. 5.10, Sec. 5.2", (0, 1e9), "phi: velocity gate, lengthening"),
+    P("A93", "1e16 s^2/m^2", "ms^2/nm^2", "Eq. 5.10, Sec. 5.2", (1e-3, 1e9), "phi: velocity gate, lengthening"),
     P("A94", "0 ms^2", "ms^2", "Eq. 5.10, Sec. 5.2 (re-identified: at its bound)", (0, 1e6), "phi: velocity term, lengthening (>= 0: below 0 x_bar outruns a fast stretch)", "2.704e-5 s^2"),
     P("A95_high", "600 nm*s", "nm*ms", "Eq. 5.10, Sec. 5.2 (x_bar > 9 nm; provisional reading)", (-1e9, 1e9), "phi: recovery term, lengthening", "600 nm"),
     P("A96_high", "47 rad/s", "rad/ms", "Eq. 5.10, Sec. 5.2 (x_bar > 9 nm)", (1e-9, 1e3), "phi: recovery offset, lengthening", "47 s^-2"),
@@ -107,7 +114,38 @@ SPECS: tuple[Parameter, ...] = (
     P("k_share", "0.34", "", "Sec. 5.3.3", (0, 1), "share of the force change carried by k (the rest by A42)"),
 )
 
-THESIS = ParameterSet(SPECS, name="thesis (frog, ~0 C)")
+#: Each reading of SPECS in internal units, converted once (pint takes 0.4 s to parse them all at
+#: import); tests/test_parameters.py checks that each equals what pint makes of the reading.
+INTERNAL: dict[str, float] = {
+    "l": 19.0, "cos_mean": 0.9, "k": 0.715, "theta_e": 0.7854, "theta_r": 0.0, "theta_s0": 0.3927, "V_m": 2.1,
+    "T0": 449.7, "e": 64.2, "zero_tension_speed": 1.05, "T_am0": 185.0, "E0_ratio": 0.0625,
+    "activation_fraction": 0.4, "A46": 0.67, "A01": 300.0, "A02_short": 2.068e-05, "A02_long": 7.12e-06,
+    "A03": 525.0, "A21": 4.0, "A22": 6.29, "A31": 4.52, "A32": 0.16, "A33": 7.28, "A34": 1.0, "atp_ref": 5.0,
+    "c_r0": 0.6, "A45": 0.171, "A63": 10.0, "A64": 6.5, "A65": -0.001, "A66": 0.033, "theta_d": 0.045,
+    "delta_d": 4.37, "A51": 9.99, "A52": 7.39, "A53": 6.08, "P_ha": 2.94, "A61": 4.25, "A10": -0.01777,
+    "A11": -0.0063, "A12": 0.396, "A13": -1.042, "A14": -0.020857, "A15": 0.143, "A16": 0.062, "A17": 0.001,
+    "A71": 0.03918, "A72": -0.00766, "A73": 0.00579, "A74": -0.00185, "A75": 0.07316, "A90": 17.0, "A91": 1.0,
+    "A83": 6000.0, "A84": 4.3177, "A85": 5.3e-12, "A86": 0.47, "A87": 1.0, "A92": -12290.0, "A93": 10000.0,
+    "A94": 0.0, "A95_high": 600000.0, "A96_high": 0.047, "A95_low": 1610000.0, "A96_low": 0.3, "phi_split": 9.0,
+    "temperature_ref": 1.0, "temperature_warm": 8.1, "Sc1": 1.65, "Sc2": 1.5, "k_share": 0.34,
+}
+
+
+def check_combination(v: Mapping[str, float]) -> None:
+    """Refuse values that are each within bounds but together leave the model undefined.
+
+    Sec. 5.3.3 scales by Sc^((T - T_ref)/(T_warm - T_ref)): equal temperatures divide by zero,
+    and below a 0.15 degC difference Sc^45 overflows at the protocols' temperature limits
+    (-5 to 40 degC); 1 degC apart is the rounded margin.
+    """
+    if abs(v["temperature_warm"] - v["temperature_ref"]) < 1.0:
+        raise ParameterError(
+            f"temperature_warm = {v['temperature_warm']:g} degC and temperature_ref = {v['temperature_ref']:g} degC "
+            "must be at least 1 degC apart (Sec. 5.3.3 scales by their difference)"
+        )
+
+
+THESIS = ParameterSet(SPECS, INTERNAL, name="thesis (frog, ~0 C)", check=check_combination)
 
 #: the same set with the chapter 5 constants that powerstroke re-identified at their printed
 #: readings (docs/thesis-decoding.md section 11): for comparisons, not for predictions
