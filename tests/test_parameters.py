@@ -91,3 +91,87 @@ def test_nonphysical_combination_is_refused():
     with pytest.raises(ParameterError, match="negative invariant refractory"):
         isometric_constants(THESIS.replace(T_am0=150.0))
     assert math.isfinite(isometric_constants(THESIS).c3)
+
+
+def test_preconverted_thesis_values_equal_what_pint_makes_of_each_reading():
+    """THESIS is built without pint (start-up); each stored value must be the reading converted."""
+    from powerstroke.parameters.thesis import INTERNAL
+    from powerstroke.units import to_internal
+
+    assert INTERNAL.keys() == {s.name for s in SPECS}
+    for spec in SPECS:
+        # rel 1e-12: the stored decimals are the exact readings; pint's float arithmetic differs by ulps
+        assert INTERNAL[spec.name] == pytest.approx(to_internal(spec.reading, spec.unit, spec.name), rel=1e-12,
+                                                    abs=1e-300), spec.name
+
+
+_PROBE_V = [-1.0, -0.5, 0.0, 0.01, 0.0157, 0.03, 0.5, 1.0]  # in V_m: shortening, isometric, slow and fast stretch
+
+
+@pytest.mark.parametrize("spec", SPECS, ids=lambda s: s.name)
+def test_the_model_is_defined_at_every_parameter_bound(spec):
+    """At each bound (others at the thesis's values) steady_state is finite, or refused in one line.
+
+    An infinite bound stands for 1e300. "Defined" means no numpy warning and finite outputs."""
+    import warnings
+
+    import numpy as np
+
+    from powerstroke import PowerstrokeError, steady_state
+
+    for bound in spec.bounds:
+        value = bound if math.isfinite(bound) else math.copysign(1e300, bound)
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")  # a RuntimeWarning (division by zero, overflow) fails
+            try:
+                p = THESIS.replace(**{spec.name: value})
+                s = steady_state(np.array(_PROBE_V) * p.V_m, params=p)
+            except PowerstrokeError as err:
+                assert "\n" not in str(err)
+                continue
+        for field in ("tension", "energy_rate", "energy_rate_fg", "N_s", "x_bar", "F", "G", "T_am"):
+            assert np.all(np.isfinite(getattr(s, field))), (spec.name, value, field)
+
+
+def test_a66_at_zero_is_refused_with_its_bounds():
+    """Issue 14: --set "A66=0 um/s" (then its own lower bound) gave a non-finite energy rate."""
+    with pytest.raises(ParameterError) as err:
+        parse_assignments(["A66=0 um/s"], THESIS)
+    assert str(err.value) == ("--set: A66 = 0 nm/ms is outside its bounds [0.0001, 0.3] nm/ms "
+                              "(critical stretch rate where the regime switches to Eq. 4.42)")
+
+
+def test_equal_reference_and_warm_temperatures_are_refused():
+    """Sec. 5.3.3 divides by temperature_warm - temperature_ref."""
+    with pytest.raises(ParameterError, match="at least 1 degC apart"):
+        THESIS.replace(temperature_warm=1.0)
+    assert THESIS.replace(temperature_warm=2.0).temperature_warm == 2.0  # a variant keeps the check, passes it
+
+
+def test_params_table_prints_each_bound_with_its_unit():
+    from powerstroke.parameters import parameter_table
+
+    lines = parameter_table(THESIS)
+    assert len(lines) == len(SPECS) + 1 and "bounds" in lines[0]
+    row = next(line for line in lines if line.startswith("A66 "))
+    assert row.split()[:4] == ["A66", "0.033", "nm/ms", "[0.0001,"] and "0.3]" in row
+
+
+def test_steady_state_converts_a_pint_quantity():
+    """Issue 14: Q([0, 1], "mm/s") was read as [0, 1] um/s with a UnitStrippedWarning. It is
+    converted (1 mm/s = 1000 um/s); a wrong dimension is refused in one line."""
+    import warnings
+
+    from powerstroke import InputError, steady_state
+    from powerstroke.units import registry
+
+    Q = registry().Quantity
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        s = steady_state(Q([0.0, -1.0], "mm/s") / 1000, sarcomere_length_um=Q(2100, "nm"))
+    plain = steady_state([0.0, -1.0], sarcomere_length_um=2.1)
+    assert list(s.velocity) == [0.0, -1.0]
+    assert s.tension == pytest.approx(plain.tension, rel=1e-12)
+    with pytest.raises(InputError) as err:
+        steady_state(Q(1.0, "mm"))
+    assert str(err.value) == "velocity: 1.0 mm has the wrong dimension; expected a quantity convertible to um/s"

@@ -19,6 +19,7 @@ import numpy as np
 
 from ..errors import InputError, NumericalError
 from ..parameters import THESIS, ParameterSet
+from ..units import from_quantity
 from .activation import condition_scales, overlap_bridges
 from .cycle import steady_cycle
 from .isometric import isometric_constants
@@ -86,9 +87,13 @@ def steady_state(
     at [ATP] ``atp_mM`` (default: the parameter set's reference, atp_ref).
 
     Valid from the zero-tension shortening speed (1.05 V_m) upward; stretch faster than V_m
-    extrapolates the thesis's fits and is flagged in ``extrapolated``.
+    extrapolates the thesis's fits and is flagged in ``extrapolated``. A pint Quantity (velocity,
+    [ATP], sarcomere length) is converted to these units, not stripped of its unit.
     """
     p = params
+    velocity_um_s = from_quantity(velocity_um_s, "um/s", "velocity")
+    atp_mM = from_quantity(atp_mM, "mM", "atp_mM")
+    sarcomere_length_um = from_quantity(sarcomere_length_um, "um", "sarcomere_length_um")
     cond = Conditions(pca=pca, atp_mM=p.atp_ref if atp_mM is None else atp_mM, sarcomere_length_um=sarcomere_length_um)
     iso = isometric_constants(p)
     v = np.atleast_1d(np.asarray(velocity_um_s, dtype=float))  # um/s == nm/ms

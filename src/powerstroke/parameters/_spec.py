@@ -128,3 +128,13 @@ def unknown_parameter_message(key: str, specs: Mapping[str, Parameter]) -> str:
     close = difflib.get_close_matches(key, specs.keys(), n=3)
     hint = f"; did you mean {', '.join(close)}?" if close else "; run 'powerstroke params' for the list"
     return f"unknown parameter {key!r}{hint}"
+
+
+def parameter_table(p: ParameterSet) -> list[str]:
+    """``powerstroke params``: one line per parameter with its value, unit, bounds and source."""
+    lines = [f"{'name':<20} {'value':>12}  {'unit':<10} {'bounds':<22} source"]
+    for name, spec in p.specs.items():
+        lo, hi = spec.bounds
+        lines.append(f"{name:<20} {getattr(p, name):>12.6g}  {spec.unit or '1':<10} "
+                     f"{f'[{lo:g}, {hi:g}]':<22} {spec.source}")
+    return lines
