@@ -175,3 +175,35 @@ def test_steady_state_converts_a_pint_quantity():
     with pytest.raises(InputError) as err:
         steady_state(Q(1.0, "mm"))
     assert str(err.value) == "velocity: 1.0 mm has the wrong dimension; expected a quantity convertible to um/s"
+
+
+def test_cli_refuses_a66_at_zero_in_one_line_and_writes_nothing(tmp_path, capsys):
+    from powerstroke.cli import main
+
+    out = tmp_path / "s.csv"
+    assert main(["steady", "--set", "A66=0 um/s", "--csv", str(out)]) == 2
+    captured = capsys.readouterr()
+    assert captured.err == ("powerstroke: error: --set: A66 = 0 nm/ms is outside its bounds [0.0001, 0.3] nm/ms "
+                            "(critical stretch rate where the regime switches to Eq. 4.42)\n")
+    assert captured.out == "" and list(tmp_path.iterdir()) == []
+
+
+_CHAPTER_5 = [s for s in SPECS if s.source.startswith(("Eq. 5", "Sec. 5"))]
+
+
+@pytest.mark.parametrize("spec", _CHAPTER_5, ids=lambda s: s.name)
+def test_the_dynamic_model_is_defined_at_every_chapter_5_bound(spec):
+    """The chapter 5 constants act only in simulate: a 0.2 ms release (Eq. 5.9) and a 1 ms stretch
+    (Eq. 5.10) at each bound give finite tensions or a one-line refusal (A93 = 0 divided by zero)."""
+    import numpy as np
+
+    from powerstroke import PowerstrokeError, load_protocol, simulate
+
+    for bound in spec.bounds:
+        for name in ("step_release_0p2ms", "step_stretch_1ms"):
+            try:
+                r = simulate(load_protocol(f"examples/protocols/{name}.toml"), THESIS.replace(**{spec.name: bound}))
+            except PowerstrokeError as err:
+                assert "\n" not in str(err)
+                continue
+            assert np.all(np.isfinite(r.tension)), (spec.name, bound, name)
