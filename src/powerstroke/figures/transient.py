@@ -10,15 +10,12 @@ MAX_ZOOMS = 6  #: length steps shown zoomed (a long ladder would make the panels
 
 
 def plot_run(result, path: str | Path) -> None:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from matplotlib.figure import Figure  # no pyplot: the caller's backend stays theirs
 
     zooms = _length_steps(result)
     shown = zooms[:MAX_ZOOMS]
     rows = 3 if shown else 2
-    fig = plt.figure(figsize=(max(7, 2.4 * len(shown)), 8.5 if shown else 6))
+    fig = Figure(figsize=(max(7, 2.4 * len(shown)), 8.5 if shown else 6))
     grid = fig.add_gridspec(rows, max(len(shown), 1), height_ratios=[1, 1, 1.1][:rows])
     ax_t = fig.add_subplot(grid[0, :])
     ax_l = fig.add_subplot(grid[1, :], sharex=ax_t)
@@ -37,7 +34,6 @@ def plot_run(result, path: str | Path) -> None:
     fig.suptitle(f"{title} ({result.protocol.temperature_C:g} C){more}", fontsize=10)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
-    plt.close(fig)
 
 
 def _length_steps(result) -> list[tuple[int, object, float]]:
