@@ -476,3 +476,11 @@ def test_energy_reference_fit_is_the_same_from_a_distant_start():
     # optimisers' 1e-10 tolerances, loosened to 1e-4 for the A53-P_ha correlation of -0.99
     assert moved.estimates == pytest.approx(reference.estimates, rel=1e-4)
     assert moved.cost == pytest.approx(reference.cost, rel=1e-6)
+
+
+def test_the_fit_parser_knows_every_group():
+    """command.GROUP_NAMES spares `powerstroke --help` the import of the groups (scipy); it must list them all."""
+    from powerstroke.fitting.command import GROUP_NAMES
+    from powerstroke.fitting.groups import GROUPS
+
+    assert GROUP_NAMES == tuple(GROUPS)

@@ -24,6 +24,16 @@ def test_import_loads_no_heavy_dependency_and_every_public_name_still_imports():
     assert out[1] == "2.1"  # THESIS is there (after the check of sys.modules, so it may load numpy)
 
 
+def test_the_command_line_help_loads_no_heavy_dependency():
+    """`powerstroke --help` builds every sub-command's parser (fit's included) and computes nothing."""
+    code = ("import sys, contextlib, io; from powerstroke.cli import main; "
+            "out = io.StringIO(); stack = contextlib.redirect_stdout(out); stack.__enter__(); "
+            "code = None\ntry:\n    main(['--help'])\nexcept SystemExit as e:\n    code = e.code\n"
+            "stack.__exit__(None, None, None); print(code, sorted(m for m in %r if m in sys.modules), 'fit' in out.getvalue())"
+            ) % (HEAVY,)
+    assert _python(code).stdout.strip() == "0 [] True"
+
+
 def test_library_plots_leave_the_matplotlib_backend_alone(tmp_path, monkeypatch):
     """A notebook user's backend is theirs: drawing a figure must not call matplotlib.use."""
     import matplotlib

@@ -3,20 +3,27 @@
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 from pathlib import Path
-
-import numpy as np
 
 from .errors import InputError, PowerstrokeError
 from .fitting.command import add_fit_parser, run_fit
 from .parameters.overrides import add_parameter_options, parameters_from_args
 from .units import to_internal
 
-# In V_m: shortening to the zero-tension speed, then dense slow stretch around A66 (0.0157 V_m).
-DEFAULT_SWEEP = np.unique(np.concatenate([
-    np.linspace(-1.05, 0.0, 22), [0.005, 0.01, 0.015, 0.02, 0.03, 0.05, 0.075], np.linspace(0.1, 1.0, 10),
-]))
+
+
+def default_sweep():
+    """In V_m: shortening to the zero-tension speed, then dense slow stretch around A66 (0.0157 V_m).
+    A function, so that numpy is imported only by a command that computes (``--help`` needs none)."""
+    import numpy as np
+
+    return np.unique(np.concatenate([
+        np.linspace(-1.05, 0.0, 22), [0.005, 0.01, 0.015, 0.02, 0.03, 0.05, 0.075], np.linspace(0.1, 1.0, 10),
+    ]))
+
+
 SHOWN = ["velocity [um/s]", "tension [T0]", "N_s [bridges]", "x_bar [nm]", "energy_rate [E0]", "F [1/s]", "G [1/s]", "T_am [ms]"]
 
 
@@ -34,7 +41,7 @@ class _Parser(argparse.ArgumentParser):
 
 
 def _finite(value: float, text: str, unit: str) -> float:
-    if not np.isfinite(value):  # NaN and infinity are never a condition (argparse names the option)
+    if not math.isfinite(value):  # NaN and infinity are never a condition (argparse names the option)
         raise argparse.ArgumentTypeError(f"expected a finite number{' in ' + unit if unit else ''}, got {text!r}")
     return value
 
@@ -98,7 +105,7 @@ def build_parser() -> argparse.ArgumentParser:
                      help="one line per figure and fit on stderr (on a terminal a progress line is always shown)")
     add_parameter_options(rep)
 
-    params = sub.add_parser("params", help="list the parameter set (value, unit, source) and the derived isometric constants")
+    params = sub.add_parser("params", help="list the parameter set (value, unit, bounds, source) and the derived isometric constants")
     add_parameter_options(params)
     add_fit_parser(sub)
     parser.commands = {action.dest: action.help for action in sub._choices_actions}  # for plain `powerstroke`
@@ -114,12 +121,14 @@ def _overview(parser) -> str:
 
 
 def _run_steady(args) -> int:
+    import numpy as np
+
     from .analysis.table import format_table, steady_table, write_csv
     from .model.steady import steady_state
     from .output import Outputs, check_file_target
 
     p = parameters_from_args(args)
-    velocities = np.array(args.velocity) if args.velocity else DEFAULT_SWEEP * p.V_m
+    velocities = np.array(args.velocity) if args.velocity else default_sweep() * p.V_m
     for option, path in (("--csv", args.csv), ("--plot", args.plot)):
         if path is not None:
             check_file_target(path, option)
@@ -221,11 +230,10 @@ def _run_reproduce(args) -> int:
 
 def _run_params(args) -> int:
     from .model.isometric import isometric_constants
+    from .parameters import parameter_table
 
     p = parameters_from_args(args)
-    print(f"{'name':<20} {'value':>12}  {'unit':<10} source")
-    for name, spec in p.specs.items():
-        print(f"{name:<20} {getattr(p, name):>12.6g}  {spec.unit:<10} {spec.source}")
+    print("\n".join(parameter_table(p)))  # value, internal unit, bounds, thesis source
     print("\nderived (Sec. 4.5):")
     for name, value in vars(isometric_constants(p)).items():
         print(f"{name:<20} {value:>12.6g}")

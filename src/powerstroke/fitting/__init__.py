@@ -7,14 +7,31 @@
 - ``lengthening``: Delta-d from the Sec. 4.5.3 criteria (``identify_delta_d``).
 """
 
-from .core import FitNotConverged, FitResult, fit_model
-from .groups import (
-    GROUPS, Group, fit_energy, fit_force_atp, fit_force_length, fit_force_pca, fit_lengthening, fit_rates,
-)
-from .lengthening import identify_delta_d
-from .userdata import UserData, from_arrays, read_user_csv
+from importlib import import_module
+
+# Imported on first use (PEP 562): scipy.optimize, pint and numba cost about a second, and building
+# the command line's parser (``powerstroke --help``) needs none of them.
+_LAZY = {
+    "FitNotConverged": ".core", "FitResult": ".core", "fit_model": ".core",
+    "GROUPS": ".groups", "Group": ".groups", "fit_energy": ".groups", "fit_force_atp": ".groups",
+    "fit_force_length": ".groups", "fit_force_pca": ".groups", "fit_lengthening": ".groups", "fit_rates": ".groups",
+    "identify_delta_d": ".lengthening",
+    "UserData": ".userdata", "from_arrays": ".userdata", "read_user_csv": ".userdata",
+}
 
 __all__ = [
     "GROUPS", "FitNotConverged", "FitResult", "Group", "UserData", "fit_energy", "fit_force_atp", "fit_force_length",
     "fit_force_pca", "fit_lengthening", "fit_model", "fit_rates", "from_arrays", "identify_delta_d", "read_user_csv",
 ]
+
+
+def __getattr__(name: str):
+    if name not in _LAZY:
+        raise AttributeError(f"module 'powerstroke.fitting' has no attribute {name!r}")
+    value = getattr(import_module(_LAZY[name], __name__), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__():
+    return sorted(set(globals()) | set(_LAZY))

@@ -20,16 +20,20 @@ import math
 import sys
 from pathlib import Path
 
-import numpy as np
+from typing import TYPE_CHECKING
 
 from ..errors import InputError
-from ..parameters import ParameterSet
 from ..parameters.overrides import add_parameter_options, parameters_from_args
-from .core import NO_EFFECT, FitNotConverged, FitResult, Progress
-from .groups import GROUPS, Group
-from .userdata import read_user_csv
+
+if TYPE_CHECKING:
+    from ..parameters import ParameterSet
+    from .core import FitResult
+    from .groups import Group
 
 ALL = "all"
+#: the names of groups.GROUPS, here so that building the parser (``powerstroke --help``) imports no
+#: numpy or scipy (tests/test_fitting.py checks that they agree)
+GROUP_NAMES = ("force-length", "force-pca", "force-atp", "energy", "lengthening", "rates", "length-steps")
 
 
 def add_fit_parser(subparsers) -> argparse.ArgumentParser:
@@ -38,8 +42,8 @@ def add_fit_parser(subparsers) -> argparse.ArgumentParser:
         "fit", help="identify a group of constants by Levenberg-Marquardt (Sec. 4.5), on reference or your data",
         description="Fit one identification group of Sec. 4.5 (or all of them on their reference data).",
     )
-    fit.add_argument("group", choices=[*GROUPS, ALL], metavar="GROUP",
-                     help=f"one of {', '.join(GROUPS)}, or {ALL} (every group on its reference data)")
+    fit.add_argument("group", choices=[*GROUP_NAMES, ALL], metavar="GROUP",
+                     help=f"one of {', '.join(GROUP_NAMES)}, or {ALL} (every group on its reference data)")
     fit.add_argument("--data", type=Path, metavar="FILE.csv",
                      help="your measurements: a CSV whose header names columns with units in brackets, "
                      "e.g. 'sarcomere_length [um], tension [T0]' (see docs/fitting.md)")
@@ -58,6 +62,10 @@ def add_fit_parser(subparsers) -> argparse.ArgumentParser:
 
 def run_fit(args) -> int:
     """Run ``powerstroke fit``; 0 on success, 1 if a fit did not converge (input errors raise)."""
+    from .core import FitNotConverged, Progress
+    from .groups import GROUPS
+    from .userdata import read_user_csv
+
     base = parameters_from_args(args)
     if args.max_evaluations is not None and args.max_evaluations < 1:
         raise InputError(f"--max-evaluations {args.max_evaluations}: must be a positive number of evaluations")
@@ -145,7 +153,7 @@ def format_result(r: FitResult, group: Group | None = None) -> str:
     lines.append(header)
     for i, name in enumerate(r.names):
         dev = r.deviation[i]
-        dev_text = "" if not np.isfinite(dev) else f"{100 * dev:+.1f} %"
+        dev_text = "" if not math.isfinite(dev) else f"{100 * dev:+.1f} %"
         flag = "not identifiable" if r.not_identifiable[i] else ""
         lines.append(
             f"{name:<10} {r.units[i]:<9} {r.estimates[i]:>12.5g} {_num(r.standard_errors[i]):>10} "
@@ -214,6 +222,8 @@ def parameter_file_text(r: FitResult) -> str:
     with no effect on the fit (``core.NO_EFFECT``) is written only as a comment: the data say
     nothing about it, so the file leaves the base set's value in place.
     """
+    from .core import NO_EFFECT
+
     lines = [
         f"# powerstroke fit {r.group}: estimates from {r.data}",
         f"# method {r.method}, {'converged' if r.converged else 'NOT converged'}; "
@@ -235,6 +245,7 @@ def _toml_value(value: float, unit: str) -> str:
 
 
 def plot_residuals(r: FitResult, path: Path) -> None:
+    import numpy as np
     from matplotlib.figure import Figure  # no pyplot: the caller's backend stays theirs
 
     fig = Figure(figsize=(6.5, 6.5))
