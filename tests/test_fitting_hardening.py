@@ -16,7 +16,6 @@ import pytest
 from powerstroke import THESIS
 from powerstroke.cli import main
 from powerstroke.fitting import core, fit_force_length, fit_model, from_arrays, read_user_csv
-from powerstroke.fitting import command as fit_command
 from powerstroke.fitting import groups
 from powerstroke.fitting.core import Progress
 from powerstroke.fitting.groups import _isometric_tension, isometric_tensions
@@ -183,7 +182,7 @@ def test_the_command_reports_progress_on_stderr(monkeypatch, capsys):
         def __init__(self, label):
             super().__init__(label, clock=_Clock(10.0))
 
-    monkeypatch.setattr(fit_command, "Progress", Slow)
+    monkeypatch.setattr(core, "Progress", Slow)  # run_fit imports it from core when it runs
     assert main(["fit", "force-length"]) == 0
     err = capsys.readouterr().err.splitlines()
     assert err[0].startswith("fit force-length: ") and "model evaluations, cost" in err[0]
