@@ -41,7 +41,7 @@ def test_check_says_what_and_where(check):
     assert check.where.startswith(("line", "Eq.", "ford1977_features.csv")), check.where
 
 
-@pytest.mark.parametrize("printed, half", [("0.6", 0.05), ("185", 0.5), ("40", 0.5), ("0.12895", 5e-6), ("1.0", 0.05),
+@pytest.mark.parametrize("printed, half", [("0.6", 0.05), ("185", 0.5), ("40", 5.0), ("200", 50.0), ("0.60", 0.005), ("0.12895", 5e-6), ("1.0", 0.05),
                                            ("-17.77", 0.005)])
 def test_half_unit_of_a_printed_number(printed, half):
     """The precision rule of the checks: half a unit in the last printed digit."""

@@ -1,11 +1,13 @@
 """What a check is: one quantitative claim, how powerstroke computes it, and how precisely the
 source states it.
 
-Tolerances come from the source's words and digits, never from the model's value; each
-rule is applied the same way everywhere (docs/thesis-decoding.md, "Chapter 4 claims, checked
-one by one"):
+Tolerances come from the source's words and digits, never from the model's value. One set of
+rules serves chapters 4 and 5 alike (validation/checks.py and validation/dynamic.py;
+docs/thesis-decoding.md, the two claim-by-claim sections):
 
-- a printed number is known to half a unit in its last printed digit (``half_unit``); a value
+- a printed number is known to half a unit in its last significant digit (``half_unit``; an
+  integer's trailing zeros are not significant, so "a 200 ms rise time" is 150-250 ms and
+  "40 kJ/mol" is 35-45); a value
   the thesis derived from rounded or fitted printed numbers also carries their rounding, summed
   in relative terms to first order (``half_units``). Inputs the thesis demonstrably used as
   printed (l = 19 nm, mean cos = 0.9, V_m = 2.1 um/s, 1.05, T0 = 449.7 pN: A41 = 0.12895 rad/ms
@@ -114,8 +116,12 @@ ABOUT = 0.10  #: "about", "near", "slightly": within 10 % (module docstring)
 
 
 def half_unit(printed: str) -> float:
-    """Half a unit in the last printed digit of a number as printed: "0.6" -> 0.05, "185" -> 0.5."""
-    return 0.5 * 10.0 ** Decimal(printed.lstrip("-")).as_tuple().exponent
+    """Half a unit in the last significant digit of a number as printed: "0.6" -> 0.05, "185" -> 0.5,
+    "200" -> 50 (an integer's trailing zeros are not significant; a decimal's are: "0.60" -> 0.005)."""
+    number = Decimal(printed.lstrip("-"))
+    if "." not in printed and "e" not in printed.lower() and number != 0:
+        number = number.normalize()  # 200 -> 2E+2
+    return 0.5 * 10.0 ** number.as_tuple().exponent
 
 
 def half_units(*printed: str) -> float:

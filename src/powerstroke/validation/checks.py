@@ -178,11 +178,6 @@ def _atp_of_maximum(p):
     return float(atp[np.argmax(t)])
 
 
-def _tension_5mM_over_maximum(p):
-    atp, t = _atp_curve(p)
-    return _at(0.0, "tension", atp_mM=5.0)(p) / float(t.max())
-
-
 def _relative_to_optimum(sl_um):
     """Tension at a sarcomere length over that at the optimum 4 A03 (Gordon's values are relative to the plateau)."""
     return lambda p: (_at(0.0, "tension", sarcomere_length_um=sl_um)(p)
@@ -328,8 +323,9 @@ STEADY_CHECKS: tuple[Check, ...] = (
               "the 60/40 split of Homsher & Kean's 30-50 % activation heat; "
               f"{P_ROUND.format('0.4209 and 0.7015')}", kind="identity", where="line 1004"),
         Check("e [kJ/mol] (40 kJ/mol, Woledge et al. 1985)", 40.0, _e_kJ_per_mol, half_units("40"), "rel",
-              "Woledge et al. 1985, as quoted", P_ROUND.format("40"), kind="data", where="line 1000",
-              known_failure="the print gives e two ways that differ by 3.4 %: 64.2e-21 J is 38.7 kJ/mol; " + E_USED),
+              "Woledge et al. 1985, as quoted",
+              "'40 kJ/mol', one significant figure: 35-45 kJ/mol. 64.2e-21 J is 38.7 kJ/mol, within it; " + E_USED,
+              kind="data", where="line 1000"),
         Check("0.5 k x_m^2 over e (Sec. 4.5.2: 0.5 k x_m^2 = e)", 1.0,
               lambda p: 0.5 * p.k * isometric_constants(p).h_m ** 2 / p.e, half_units("64.2", "0.715", "13.4", "13.4"),
               "rel", TH, f"x_m = h_m of Eq. 4.31; {P_ROUND.format('e, k and x_m (twice)')}", kind="identity",
@@ -370,9 +366,13 @@ STEADY_CHECKS: tuple[Check, ...] = (
         Check("N3 at 40 uM ATP (Eq. 4.15)", 1.0, lambda p: float(atp_factor(0.04, p)), ABOUT, "rel", TH,
               f"'N3 would be approximately equal to one when tension is maximum at about 40 uM'; {ABOUT_WHY}",
               kind="identity", where="line 830; Eq. 4.15"),
-        Check("tension at 5 mM ATP / maximal tension", 0.55, _tension_5mM_over_maximum, ABOUT, "rel", TH,
-              f"'only about 55 % of the maximum' (the thesis's Fig. 4.4); {ABOUT_WHY}", kind="prediction",
-              where="line 991"),
+        Check("tension at 5 mM ATP / tension at the maximum the thesis names", 0.55, _atp_ratio(5.0), ABOUT, "rel", TH,
+              f"'only about 55 % of the maximum' (the thesis's Fig. 4.4), the maximum 'at 50 uM' in the same "
+              f"sentence and 'about 40 uM' at line 830: taken at the data's {atp_maximum_mM() * 1e3:g} uM, as the "
+              f"Cooke & Bialek checks (the model's own maximum is at 0 mM, a known failure); {ABOUT_WHY}",
+              kind="prediction", where="line 991",
+              known_failure="0.624: 13 % above the thesis's 55 %, with the printed A31-A34 (the same model value "
+                            "that misses Cooke & Bialek's 64 % by 1.6 points, below)"),
         Check("largest N_s over all steady velocities at 5 mM ATP <=", 160 + half_unit("160"), _N_s_max_all_velocities,
               0, "max", TH, "'normally less than 160'; half a unit of 160", kind="prediction", where="line 991"),
     ),
@@ -388,8 +388,9 @@ STEADY_CHECKS: tuple[Check, ...] = (
         Check("Sec. 4.5.2 constants re-identified against Hill 1964, largest |refit - printed| [half units]", 1.0,
               _energy_refit_distance, 0, "max", "Hill 1964 (fitting.fit_energy)",
               "the thesis says its LM fit to Hill (1964) gave c_r0, A45, A51-A53, A61, P_ha; the refit (0.05-1.0 V_m, "
-              "unique from distant starts) should return each to within half a unit of its printed last digit",
-              kind="identity", where="line 1038",
+              "unique from distant starts) should return each to within half a unit of its printed last digit; a "
+              "least-squares fit over more points than constants, so data by validation/check.py's kinds",
+              kind="data", where="line 1038",
               known_failure="the refit moves A61 by -72 %, P_ha -45 %, A52 -37 %, A51 -36 %, A45 -14 %, A53 +12 % "
                             "(c_r0 -0.3 %): the thesis's fit had targets, weights or a range the text does not give "
                             "(docs/fitting.md)"),

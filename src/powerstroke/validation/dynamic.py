@@ -5,12 +5,13 @@ gives, a tolerance and its reason, and computes its value from simulations. Fact
 does not reproduce carry ``known_failure`` with the measured value and the cause; the tests
 mark them strict xfails and the report shows them as known failures.
 
-Tolerances are read from the words (docs/thesis-decoding.md, "Chapter 5 claims, checked one by
-one"): a bare printed number is good to half a unit of its last significant digit; "about" or
-"approximately" widens that to one unit (trailing zeros of an integer are not significant, so
-"about 200 ms" is 100-300 ms); a number the thesis computed from other printed numbers carries
-their precision; a qualitative claim is a sign or an ordering over the conditions the thesis
-names.
+Tolerances are read from the words by the rules of validation/check.py, the same as chapter 4's
+(docs/thesis-decoding.md, "Chapter 5 claims, checked one by one"): a bare printed number is good
+to half a unit of its last significant digit (an integer's trailing zeros are not significant:
+"a 200 ms rise time" is 150-250 ms); "about", "approximately", "near" and "nearly" mean within
+ABOUT = 10 %; "much less" a change of more than ABOUT; a number the thesis computed from other
+printed numbers carries their precision; a qualitative claim is a sign or an ordering over the
+conditions the thesis names.
 """
 
 from __future__ import annotations
@@ -30,7 +31,7 @@ from ..model.steady import steady_state
 from ..parameters import THESIS, ParameterSet
 from ..simulation.run import initial_state
 from ..simulation.system import N_S
-from .check import Check, on_figure
+from .check import ABOUT, Check, half_unit, on_figure
 
 FHS = "Ford, Huxley & Simmons 1977"
 SMALL_STEPS_NM = (-2.0, -1.0, 1.0, 2.0)
@@ -141,18 +142,13 @@ def _rise_ordering(sign):
 
 def _tetanus_x_bar_time(p):
     """Time from rest until x_bar first comes within X_BAR_RETURN_NM of x_bar_0 (as T2 reads it)."""
-    r = tetanus(800.0, p)
+    r = tetanus(TETANUS_MS, p)
     t = x_bar_return_time(r.t, r.x_bar, r.x_bar_0, r.t[0])
     return float("inf") if np.isnan(t) else t  # never back: the check fails rather than the computation
 
 
 def _unreturned_fast_steps(p):
     return float(sum(not length_step(a, 0.01, params=p)[0]["returned"] for a in FAST_LADDER_NM))
-
-
-def _tetanus_rise(p):
-    r = tetanus(800.0, p)
-    return rise_time(r.t, r.tension / r.T0, 0.9)
 
 
 def load_step_run(load, p):
@@ -364,11 +360,13 @@ def _inertial_torque(p):
     return PRINTED_INERTIA * _angular_acceleration(p)
 
 
-T1_ZERO = "'about 4 nm' (FHS abstract): one unit of the last digit, as the data file has it"
-T1_ZERO_6 = ("'about 6 nm' in the data file: one unit of the last digit; line 1200 prints a bare '6 nm', which "
-             "would give half a unit (5.5-6.5 nm) and fail at 6.55")
-T1_ZERO_02, T1_TOL_02, _ = fhs_feature("t1_zero_release", 0.2)
-T1_ZERO_01, T1_TOL_01, _ = fhs_feature("t1_zero_release", 0.1)
+T1_ZERO = "'about 4 nm' (FHS abstract): within 10 %"
+T1_ZERO_6 = ("line 1200 prints a bare '6 nm' (an amplitude of 6 nm in 0.2 ms brings the tension to zero): half a "
+             "unit, 5.5-6.5 nm. The fit of phi weighs this feature by the data file's 1 nm")
+T1_ZERO_6_FAILS = ("6.55 nm, 0.05 nm beyond: phi's re-identification is a compromise between twelve features "
+                   "(decoding record section 11), and this one sits 0.55 of its 1 nm fitting scale away")
+T1_ZERO_02 = fhs_feature("t1_zero_release", 0.2)[0]
+T1_ZERO_01 = fhs_feature("t1_zero_release", 0.1)[0]
 T2_ZERO_RELEASE, T2_ZERO_TOL, _ = fhs_feature("t2_zero_release", 0.2)
 PHASE2 = (fhs_feature("phase2_min")[0], fhs_feature("phase2_max")[0])
 T1_LINEAR = fhs_feature("t1_chord_ratio", 0.2)[:2]  #: (1, tolerance)
@@ -407,11 +405,10 @@ RELAXATION = ("N_s relaxes to its steady value at F + G (Eq. 4.3), chapter 4's r
               "isometric")
 N_S_SETTLE = (f"410 ms to stay within 2% (313 ms within 5%; 378 ms after a 3 nm release). {RELAXATION}, so 2% "
               "takes ln 50 of it; Eq. 5.5 acts only while x_bar climbs (5 ms)")
-RISE_WITH_SHORTENING = (f"the rise time falls with shortening speed: 231 ms isometric, 48 ms at 0.1 V_m, 28 ms at "
-                        f"0.5 V_m (-183 ms). {RELAXATION}, 21 ms at 0.1 V_m and 3.3 ms at V_m, since G (Eq. 4.44) "
-                        "grows with shortening speed; without Eq. 5.5 the same (50.5 ms at 0.1 V_m). Shortening from "
-                        "rest starts below the 1% floor (viscous term); the numbers may move with the floor fix, "
-                        "the sign cannot: the rise is set by F + G")
+RISE_WITH_SHORTENING = (f"the rise time falls with shortening speed: 231 ms isometric, 54 ms at 0.1 V_m, 36 ms at "
+                        f"0.5 V_m (-177 ms). {RELAXATION}, 21 ms at 0.1 V_m and 3.3 ms at V_m, since G (Eq. 4.44) "
+                        "grows with shortening speed; without Eq. 5.5 the same (56 ms at 0.1 V_m). Shortening from "
+                        "rest starts below the 1% floor (slack from the first instant); the rise is set by F + G")
 X_BAR_C = ("8.79 nm: in the model theta_dot reaches 0 at A66 = 0.033 um/s (Eq. 4.42's branch), where F and G "
            "change formula; 9.05 nm is Eq. 4.25 extended to theta_dot = 0 at A43/|A44| = 0.048 um/s (9.057 nm "
            "with powerstroke's constants): the A66 inconsistency of docs/thesis-decoding.md section 6")
@@ -439,6 +436,8 @@ SC2_EDMAN = ("Sc2 = 1.5 is a Q10 of 1.77; Edman's Q10 of tetanic force, 1.24 +/-
 #: why a feature is a consistency check of a fit (kind "identity"), not a reproduced fact
 FITTED_02 = "; fitted: the thesis identified phi on FHS's 0.2 ms T1 and T2 curves (line 1242)"
 FITTED_PHI = "; fitted: A92, A94, A95_low were identified on this feature (decoding record section 11)"
+CHORD_FAILS = ("0.81: a stretch of 2 nm is 19 % less stiff than a release of 2 nm; the fit of phi reached 0.81 and "
+               "1.09 (+/-1 nm) with the features weighed at 25 % (decoding record section 11)")
 
 DYNAMIC_CHECKS: tuple[Check, ...] = (
     # --- Sec. 5.1-5.2 without a figure: isovelocity steady states, constants, the tetanus ---
@@ -450,7 +449,8 @@ DYNAMIC_CHECKS: tuple[Check, ...] = (
                 "105 ms: e^-14) and the solver's rtol", kind="identity", where="line 1174; Eq. 5.8")
           for u in ISOVELOCITY_SPEEDS),
         Check("x_bar_c, the steady x_bar where theta_dot = 0 [nm]", 9.05, _x_bar_c, 0.005, "abs", "thesis Sec. 5.1.1",
-              "printed to 3 figures: half a unit, 0.005 nm", known_failure=X_BAR_C, where="line 1186"),
+              "printed to 3 figures: half a unit, 0.005 nm; the thesis's arithmetic on its steady curve (Eq. 4.25 at "
+              "theta_dot = 0)", known_failure=X_BAR_C, kind="identity", where="line 1186"),
         Check("A80, Eq. 5.7 fitted to Eq. 5.8, steady shortening [1/ms]", -0.0059,
               lambda p: _psi_fit("shortening", p)[0],
               0.00005 / 0.0059 + 0.007, "rel", "thesis Sec. 5.2",
@@ -475,27 +475,27 @@ DYNAMIC_CHECKS: tuple[Check, ...] = (
               "A41 / 0.2 ms: the thesis's 4-figure A41 (128.9 rad/s) carries +/-0.05 rad/s into it", kind="identity",
               where="line 1202"),
         Check("moment of inertia of a 160 kDa head, mass at its centre [kg m^2]", PRINTED_INERTIA, _head_inertia,
-              0.01 / 1.93, "rel", "thesis Sec. 5.1.2", "'about 1.93e-30': one unit of the last digit",
+              ABOUT, "rel", "thesis Sec. 5.1.2", "'about 1.93e-30': within 10 %",
               known_failure=INERTIA, kind="identity", where="line 1198"),
         Check("torque to overcome the printed inertia at that acceleration [N m]", 1.24e-24, _inertial_torque,
-              0.01 / 1.24, "rel", "thesis Sec. 5.1.2", "'approximately 1.24e-24': one unit of the last digit",
+              ABOUT, "rel", "thesis Sec. 5.1.2", "'approximately 1.24e-24': within 10 %",
               kind="identity", where="line 1202"),
         Check("that torque / A42_0 <=", 0.05 / 97.8,
               lambda p: _inertial_torque(p) / (isometric_constants(p).A42_0 * 1e-21),
               0, "max", "thesis Sec. 5.1.2",
               "'negligible compared to A42_0 = 97.8e-21 N m': smaller than A42_0's own rounding (0.05 in 97.8)",
               kind="identity", where="line 1202"),
-        Check("tetanus rise time to 90% [ms]", 200.0, _tetanus_rise, 0.25, "rel", "thesis Sec. 5.2",
-              "'a 200 ms rise time', one figure: +/-50 ms. The fraction counted as risen is not stated; 90% is "
+        Check("tetanus rise time to 90% [ms]", 200.0, _activation_rise(), half_unit("200") / 200.0, "rel",
+              "thesis Sec. 5.2", "'a 200 ms rise time', one significant figure: +/-50 ms. The fraction counted as risen is not stated; 90% is "
               "the usual one (t80 = 137 and t95 = 313 ms fall outside). A fitted target: A90, A91 'were chosen to "
               "match' it, though in powerstroke Eq. 5.5 hardly moves it (233.5 ms without)",
               kind="identity", where="line 1218"),
-        Check("x_bar goes from 0 to x_bar_0 after activation [ms]", 3.0, _tetanus_x_bar_time, 1.0, "abs",
-              "thesis Sec. 5.3.1", "'about 3 ms' while N_s takes about 200 ms; 'about' read as +/- 1 ms",
+        Check("x_bar goes from 0 to x_bar_0 after activation [ms]", 3.0, _tetanus_x_bar_time, ABOUT * 3.0, "abs",
+              "thesis Sec. 5.3.1", "'about 3 ms' while N_s takes about 200 ms; 'about': within 10 %",
               known_failure=CLIMB, where="line 1278"),
         Check("N_s settles within 2% of N_s0 after activation from rest [ms]", 200.0, _N_s_settle_after_activation(),
-              100.0, "abs", "thesis Sec. 5.3.1",
-              "'about 200 ms': one unit of its one figure; the same run as the x_bar climb (x_bar 'from zero'); "
+              ABOUT * 200.0, "abs", "thesis Sec. 5.3.1",
+              "'about 200 ms': within 10 %; the same run as the x_bar climb (x_bar 'from zero'); "
               "settled as the package reads it (analysis.transients.SETTLING_BAND)",
               known_failure=N_S_SETTLE, where="line 1278"),
         Check("90% rise time falls from 0 to 0.1 to 0.5 V_m stretch [ms] >", 0.0, _rise_ordering(+1), 0, "min",
@@ -508,16 +508,16 @@ DYNAMIC_CHECKS: tuple[Check, ...] = (
     # --- Fig. 5.1: T1 and T2 for 0.2 ms steps ---
     *on_figure("5.1",
         Check("release at which T1 reaches zero, 0.2 ms steps [nm]", T1_ZERO_02, lambda p: floor_intercept(0.2, p),
-              T1_TOL_02, "abs", FHS_DATA, T1_ZERO_6 + FITTED_02, kind="identity",
+              half_unit("6"), "abs", FHS_DATA, T1_ZERO_6 + FITTED_02, known_failure=T1_ZERO_6_FAILS, kind="data",
               where="line 1200; ford1977_features.csv t1_zero_release 0.2"),
-        Check("max over |step| <= 2 nm of |T2 - T0| / |T1 - T0|, 0.2 ms <=", 0.5, _T2_over_T1_change, 0, "max", FHS,
-              "T2 'much less dependent on the size of the length change than T1' (the thesis on FHS, line 639) and "
-              "near T0 for small steps; 'much less' read as at most half" + FITTED_02, kind="identity",
+        Check("max over |step| <= 2 nm of |T2 - T0| / |T1 - T0|, 0.2 ms <=", 1 - ABOUT, _T2_over_T1_change, 0, "max",
+              FHS, "T2 'much less dependent on the size of the length change than T1' (the thesis on FHS, line 639) "
+              "and near T0 for small steps; 'much less': a change of more than 10 %" + FITTED_02, kind="data",
               where="line 639"),
         *(Check(f"T1 chord slope, +{a:g} nm over -{a:g} nm steps, 0.2 ms", T1_LINEAR[0],
-                (lambda p, a=a: t1_chord_ratio(a, 0.2, p)), T1_LINEAR[1], "abs", FHS_DATA,
-                "'T1 nearly linear for small steps'; 25% is powerstroke's reading of 'nearly'" + FITTED_PHI,
-                kind="identity",
+                (lambda p, a=a: t1_chord_ratio(a, 0.2, p)), ABOUT, "abs", FHS_DATA,
+                "'T1 nearly linear for small steps': 'nearly' within 10 %. The fit of phi weighs this feature by "
+                "the data file's 25 %" + FITTED_PHI, known_failure=CHORD_FAILS if a == 2.0 else "", kind="data",
                 where="line 390; ford1977_features.csv t1_chord_ratio")
           for a in LINEAR_STEPS_NM),
         Check(f"T2 after a {T2_ZERO_RELEASE:g} nm release, 0.2 ms [T0] <", T2_ABOUT_ZERO, _step(-T2_ZERO_RELEASE), 0,
@@ -541,15 +541,15 @@ DYNAMIC_CHECKS: tuple[Check, ...] = (
               "max", FHS_DATA, "FHS abstract: phase 2 lasts 2-5 ms", kind="data",
               where="ford1977_features.csv phase2_max"),
         Check("phase 2 after a 2 nm stretch [ms] >=", PHASE2[0], _step(2.0, key="phase2_duration"), 0, "min", FHS_DATA,
-              STRETCH_RECOVERY + FITTED_PHI, kind="identity", where="ford1977_features.csv phase2_min"),
+              STRETCH_RECOVERY + FITTED_PHI, kind="data", where="ford1977_features.csv phase2_min"),
         Check("phase 2 after a 2 nm stretch [ms] <=", PHASE2[1], _step(2.0, key="phase2_duration"), 0, "max", FHS_DATA,
               STRETCH_RECOVERY + "; with the printed A92, A94, A95_low it is 7.2 ms (decoding record section 11)"
-              + FITTED_PHI, kind="identity", where="ford1977_features.csv phase2_max"),
+              + FITTED_PHI, kind="data", where="ford1977_features.csv phase2_max"),
     ),
     # --- Fig. 5.3: 1 ms and 0.1 ms steps ---
     *on_figure("5.3",
         Check("release at which T1 reaches zero, 0.1 ms steps [nm]", T1_ZERO_01, lambda p: floor_intercept(0.1, p),
-              T1_TOL_01, "abs", FHS_DATA, T1_ZERO, kind="data",
+              ABOUT * T1_ZERO_01, "abs", FHS_DATA, T1_ZERO, kind="data",
               where="line 1292; ford1977_features.csv t1_zero_release 0.1"),
         Check("T1 slope, 1 ms minus 0.2 ms steps [T0/nm] <", 0.0, _T1_slope_difference, 0, "max", FHS,
               "T1 is flatter for slower steps (FHS Fig. 19 as the thesis reads it)", kind="data", where="line 1278"),
