@@ -73,7 +73,7 @@ def test_every_example_protocol_ends_its_length_commands_where_commanded(name):
 
 @pytest.mark.parametrize("amplitude, duration", [(-8.0, 0.2), (-13.5, 0.2), (-6.0, 0.1), (-5.0, 0.01)])
 def test_a_release_that_reaches_the_floor_reaches_its_commanded_length(amplitude, duration):
-    """The releases of the issue that ended 1.7-3.9 nm short when the slack was dropped at the
+    """The releases of the issue that ended 1.6-8.0 nm short when the slack was dropped at the
     ramp's end: the slack is carried into the recovery and taken up there."""
     protocol = Protocol(steps=(Hold(1.0), LengthStep(amplitude, duration, 30.0)))
     r = assert_length_control_holds(protocol)
@@ -121,7 +121,7 @@ step_kinds = st.one_of(
 
 
 def _trace(pieces):
-    """A piecewise-linear trace whose pieces stay within the ramp's speed limit."""
+    """A piecewise-linear trace; its pieces (at most 20 um/s) stay within the speed limit of every length command."""
     t, x, times_, lengths = 0.0, 0.0, [0.0], [0.0]
     for dt, speed in pieces:
         t, x = t + dt, x + speed * dt
@@ -188,3 +188,43 @@ def test_a_ladder_can_leave_out_the_steps_the_model_cannot_describe():
     assert list(rows[:, 0]) == [3.0]
     with pytest.raises(OutsideModelError):
         step_ladder([3.5], 0.01)
+
+
+def test_a_slack_taken_up_exactly_at_a_boundary_is_taut_in_both_engines():
+    """A trace piece of 1e-13 ms goes slack at its start and ends with the slack exactly 0: the next
+    segment must start taut (there is no crossing of zero left to see), and both engines agree."""
+    protocol = Protocol(steps=(Activate(50.0), LengthTrace((0.0, 1e-13), (0.0, -9e-11)), Hold(5.0)))
+    gap, fast, slow = tension_gap(protocol)
+    for r in (fast, slow):
+        assert_length_control_holds(protocol, r)
+        assert not r.slack[-1]
+    assert fast.stats["slack_entries"] == slow.stats["slack_entries"] and gap < 1e-3
+
+
+@pytest.mark.parametrize("speed", [0.012, 0.03])
+def test_a_fibre_held_beyond_the_pole_by_a_slow_stretch_is_refused(speed):
+    """After the 50 um/s stretch, a slow stretch (Eq. 5.10's gate all but closed) still leaves x_bar beyond
+    the pole with no bridge re-attaching: refused, though the fibre never comes to rest."""
+    from powerstroke.errors import OutsideModelError
+
+    with pytest.raises(OutsideModelError):
+        simulate(Protocol(steps=(Activate(300.0), Ramp(50.0, 0.2), Ramp(speed, 50.0))))
+
+
+def test_a_trace_with_one_tiny_piece_is_sampled_piece_by_piece():
+    """A 1e-13 ms piece once set the sampling interval of every piece (a MemoryError on a 0.5 ms trace)."""
+    r = simulate(Protocol(steps=(Activate(300.0), LengthTrace((0.0, 1e-13, 0.5), (0.0, 0.0, 0.0)), Hold(1.0))))
+    assert r.t.size < 10_000
+
+
+def test_a_load_clamp_after_a_hold_starts_from_rest():
+    """v_a is an output under length control; a clamp with a mass that follows a hold starts at v_a = 0
+    and from the tension the fibre holds, k N_s x_bar (Eq. 3.3 at v_a = 0), not from a stale velocity."""
+    clamp = LoadClamp(load=0.5, ramp=1.0, duration=5.0, mass=0.05, viscosity=0.0, half_sarcomeres=1e4)
+    protocol = Protocol(steps=(Hold(1.0), clamp, Hold(5.0), clamp))  # the first clamp leaves the fibre shortening
+    r = simulate(protocol)
+    clamp = r.segments[-1]
+    i = np.searchsorted(r.t, clamp.t0)
+    assert r.velocity[i] == 0.0
+    c = r.constants
+    assert clamp.load[0] == pytest.approx(c.k * r.N_s[i] * r.x_bar[i] / c.T0, rel=1e-9)

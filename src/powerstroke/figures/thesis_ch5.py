@@ -32,6 +32,7 @@ def _ladder_series(amplitudes, duration, p, temperature=None, line="thin", tag="
     """T1 and T2 against amplitude; steps the model cannot describe (OutsideModelError) are not drawn,
     and the legend names them."""
     _, rows = step_ladder(amplitudes, duration, temperature_C=temperature, params=p, skip_outside_model=True)
+    rows = rows.reshape(-1, 6)  # every step left out: an empty table, not a 1-d array
     left_out = [a for a in amplitudes if a not in rows[:, 0]]
     if left_out:
         tag += (f" ({', '.join(f'{a:+g}' for a in left_out)} nm not drawn: the stretch reaches Eq. 5.10's pole, "
@@ -86,9 +87,10 @@ def fig_5_1(p: ParameterSet) -> FigureData:
         _conditions("0.2 ms fifth-order length steps", p),
         (_ladder_panel((*_ladder_series(LADDER_NM, 0.2, p),
                         _t1_zero(0.2, "0.2 ms steps"), _t2_zero())),),
-        ("beyond about 8 nm every release leaves the fibre slack, shortening under the 1% floor until it has "
-         "caught up with the command, and ends in the same isotonic state; T2 is then about 0.1 T0 whatever the "
-         "release, so it reaches 'near zero' near 8 nm, not at Ford et al.'s 13-14 nm "
+        ("beyond about 6.6 nm a release leaves the fibre slack, shortening under the 1% floor until it has "
+         "caught up with the command, and from about 8 nm every release ends in the same isotonic state; T2 is "
+         "then about 0.1 T0 whatever the release, so it reaches 'near zero' near 8 nm, not at Ford et al.'s "
+         "13-14 nm "
          "(docs/thesis-decoding.md section 12)",),
     )
 

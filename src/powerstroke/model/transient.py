@@ -284,12 +284,19 @@ def eq_5_10_pole(c: Constants) -> float:
     becomes huge and x_bar freezes, while F (Eq. 4.45 far beyond its range) is 0: no bridge
     re-attaches. A run that reaches it has left the model's domain (docs/thesis-decoding.md).
     """
-    v_pole = c.A66 + c.A96_high / -c.A65
+    v_pole = eq_5_10_pole_speed(c) / c.sc1  # reference-model units
     if v_pole <= c.v_peak:  # on the steady curve itself
         x_ref = python_function(x_ss)(v_pole, c)
     else:
         x_ref = c.x_peak + (v_pole - c.v_peak) / YIELD_SLOPE
     return x_ref * c.x_scale
+
+
+def eq_5_10_pole_speed(c: Constants) -> float:
+    """The stretch rate [nm/ms] whose steady theta_dot is -A96_high (Eq. 4.42): A66 + A96_high/|A65|,
+    times Sc1. A fibre stretched faster holds x_bar beyond the pole (eq_5_10_pole); slower, x_bar falls back
+    through it unless Eq. 5.10 holds it there."""
+    return c.sc1 * (c.A66 + c.A96_high / -c.A65)
 
 
 # --- building the constants -------------------------------------------------------------

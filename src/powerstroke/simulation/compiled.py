@@ -227,6 +227,14 @@ def _starts_slack(spec, slack, g):
 
 
 @njit
+def _taut_at_start(spec, slack, y, dy):
+    """Is a fibre that enters this segment slack already taut? It is when its slack is 0 (or below, by
+    rounding) and would shrink further (dy[2] = v_a - command <= 0): the take-up event needs a value
+    above 0 to cross from."""
+    return spec[KIND] != KIND_LOAD and slack and y[2] <= 0.0 and dy[2] <= 0.0
+
+
+@njit
 def _crossed(ga, gb):
     """Which event (0, 1) crosses between event values ga and gb (pin first), or -1."""
     if ga[0] > 0.0 and gb[0] <= 0.0:
@@ -557,6 +565,11 @@ def integrate(spec, y0, c, rtol, atol, sample_dt, slack0, pinned0, max_steps, me
     _rhs(t, y, spec, c, slack, pinned, K[0], aux0)
     if pinned and _events(t, y, aux0, spec, c, slack, pinned)[0] <= 0.0:
         pinned = np.bool_(False)  # x_bar is at 0 but free to rise
+        _rhs(t, y, spec, c, slack, pinned, K[0], aux0)
+        nfev += 1
+    if _taut_at_start(spec, slack, y, K[0]):
+        slack = np.bool_(False)  # the slack is exactly taken up here: no crossing of zero is left to detect
+        y[2] = 0.0
         _rhs(t, y, spec, c, slack, pinned, K[0], aux0)
         nfev += 1
     g_prev = _events(t, y, aux0, spec, c, slack, pinned)

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import math
 import time
 from dataclasses import dataclass, field
 
@@ -10,7 +9,8 @@ import numpy as np
 
 from .._jit import python_function
 from ..errors import NumericalError, OutsideModelError
-from ..model.transient import Constants, build_constants, derivatives, eq_5_10_pole, reference_F_G, tension
+from ..model.transient import (Constants, build_constants, derivatives, eq_5_10_pole, eq_5_10_pole_speed,
+                               reference_F_G, tension)
 from ..parameters import THESIS, ParameterSet
 from ..protocols.schema import Protocol
 from . import compiled as cc
@@ -85,7 +85,6 @@ def simulate(protocol: Protocol, params: ParameterSet = THESIS, rtol: float = RT
     started = time.perf_counter()
     c = build_constants(params, protocol.pca, protocol.atp_mM, protocol.sarcomere_length_um, protocol.temperature_C)
     floor = protocol.tension_floor * c.T0
-    pole = eq_5_10_pole(c)
     y = initial_state(c)
     segments = build_segments(protocol, params.V_m)
     chunks, stats = [], {"nfev": 0, "events": 0, "slack_entries": 0, "D_clipped": 0, "segments": len(segments)}
@@ -103,12 +102,12 @@ def simulate(protocol: Protocol, params: ParameterSet = THESIS, rtol: float = RT
             seg = segments[k] = _with_start_load(seg, float(start))
             if seg.mass <= MASSLESS:
                 y[V_A] = sliding_velocity(seg.t0, y, Mode(seg, False, floor), c)
-        first = len(chunks)
         if engine == "compiled":
             y, slack = _integrate_compiled(seg, y, slack, c, floor, (rtol, atol), counter, stats, chunks)
         else:
             y, slack = _integrate_segment(seg, y, slack, c, floor, (rtol, atol), counter, stats, chunks, protocol)
-        _refuse_beyond_pole(seg, chunks[first:], pole, c)
+        if not seg.load_controlled and chunks:
+            y[V_A] = chunks[-1][cc.ROW_VELOCITY, -1]  # v_a is an output under length control: carry its last value
         if progress is not None:
             progress(seg.t1, segments[-1].t1)
     stats["D_clipped"] = counter[0]
@@ -124,6 +123,7 @@ def simulate(protocol: Protocol, params: ParameterSet = THESIS, rtol: float = RT
     for key, row in (("tension", cc.ROW_TENSION), ("N_s", cc.ROW_N_S), ("x_bar", cc.ROW_X_BAR)):
         if not np.isfinite(data[row]).all():
             raise NumericalError(f"the run produced a non-finite {key}; please report the protocol")
+    _refuse_trapped_beyond_pole(data, segments, c)
     columns = {key: data[row] for key, row in _COLUMNS}  # rows of one C-ordered array: contiguous
     at_bound = data[cc.ROW_D_BOUND] > 0.5
     # how long the regularisation governed x_bar: the intervals that start at a sample where D is at its bound
@@ -187,12 +187,12 @@ def _integrate_segment(seg, y, slack, c, floor, tolerances, counter, stats, chun
     rtol, atol = tolerances
     y = y.copy()
     t = seg.t0
+    if not seg.load_controlled and slack and y[SLACK] <= 0.0 \
+            and sliding_velocity(t, y, Mode(seg, True, floor), c) - seg.commanded_velocity(t) <= 0.0:
+        slack, y[SLACK] = False, 0.0  # the slack is exactly taken up here (as compiled._taut_at_start)
     pinned = y[X_BAR] <= 0.0 and _free_x_dot(t, y, Mode(seg, slack, floor), c) <= 0.0
+    slack = _slack_at_once(seg, t, y, slack, c, floor, stats)
     while t < seg.t1 - 1e-12:
-        if not seg.load_controlled and not slack and _slack_event(Mode(seg, False, floor), c, floor)(t, y) <= 0.0:
-            # A shortening command that starts (or restarts) with the tension already at the floor: slack at once.
-            slack, y[SLACK] = True, 0.0
-            stats["slack_entries"] += 1
         mode = Mode(seg, slack, floor, pinned)
         if seg.load_controlled and _overloaded(t, y, mode, c) > 0.0:
             raise _runaway(seg, t)
@@ -219,24 +219,43 @@ def _integrate_segment(seg, y, slack, c, floor, tolerances, counter, stats, chun
             stats["slack_entries"] += slack
             y[SLACK] = 0.0
         t = np.nextafter(t, np.inf)
+        slack = _slack_at_once(seg, t, y, slack, c, floor, stats)
     return y, slack
 
 
-def _refuse_beyond_pole(seg: Segment, blocks, pole: float, c: Constants) -> None:
-    """A fibre (nearly) at rest with x_bar beyond Eq. 5.10's pole has left the model
-    (model.transient.eq_5_10_pole): x_bar freezes there with every bridge detached for good. While the
-    fibre moves, Eq. 5.10's recovery term is gated off by e^(-A93 v_a^2) and x_bar may pass the pole and
-    come back; once the gate is open (past 1/2) it cannot (docs/investigations/length_control_findings.md).
-    Refused, never returned as a result."""
-    gate_open = c.sc1 * math.sqrt(math.log(2.0) / c.A93)  # |v_a| at which e^(-A93 v^2) of Eq. 5.10 passes 1/2
-    for block in blocks:
-        trapped = np.nonzero((block[cc.ROW_X_BAR] >= pole) & (np.abs(block[cc.ROW_VELOCITY]) <= gate_open))[0]
-        if trapped.size:
-            t = block[cc.ROW_T, trapped[0]]
+def _slack_at_once(seg, t, y, slack, c, floor, stats) -> bool:
+    """A shortening command that starts (or restarts) with the tension already at the floor is slack at
+    once: there is no crossing of the floor left to detect (as compiled._starts_slack). Returns the flag."""
+    if not seg.load_controlled and not slack and _slack_event(Mode(seg, False, floor), c, floor)(t, y) <= 0.0:
+        y[SLACK] = 0.0
+        stats["slack_entries"] += 1
+        return True
+    return slack
+
+
+TRAP_MS = 1.0  #: [ms] x_bar held beyond Eq. 5.10's pole this long is trapped (it passes through in ~0.01 ms)
+
+
+def _refuse_trapped_beyond_pole(data, segments, c: Constants) -> None:
+    """A fibre held beyond Eq. 5.10's pole has left the model (model.transient.eq_5_10_pole): x_bar freezes
+    there with every bridge detached for good (docs/investigations/length_control_findings.md). Stretched
+    faster than eq_5_10_pole_speed, x_bar sits there legitimately; slower, it falls back through the pole
+    within about 0.01 ms unless Eq. 5.10 holds it. So: beyond the pole, slower than that speed, for TRAP_MS
+    (100 times the passage, 1/600 of the trap's own time constant) or until the run ends. Refused, never
+    returned as a result."""
+    held = (data[cc.ROW_X_BAR] >= eq_5_10_pole(c)) & (np.abs(data[cc.ROW_VELOCITY]) < eq_5_10_pole_speed(c))
+    if not held.any():
+        return
+    t = data[cc.ROW_T]
+    edges = np.diff(np.r_[0, held.astype(np.int8), 0])
+    for start, stop in zip(np.nonzero(edges == 1)[0], np.nonzero(edges == -1)[0]):
+        if t[stop - 1] - t[start] >= TRAP_MS or stop == t.size:
+            label = next((s.label for s in segments if s.t0 <= t[start] <= s.t1), "the run")
             raise OutsideModelError(
-                f"{seg.label}: at t = {t:.6g} ms the fibre comes to rest with x_bar beyond {pole:.4g} nm, past the "
-                f"highest steady extension ({c.x_peak * c.x_scale:.4g} nm) where Eq. 5.10 is singular; the model "
-                f"does not describe the recovery from a stretch this fast and far (make it slower or smaller)")
+                f"{label}: from t = {t[start]:.6g} ms x_bar is held beyond {eq_5_10_pole(c):.4g} nm, past the highest "
+                f"steady extension ({c.x_peak * c.x_scale:.4g} nm), where Eq. 5.10 is singular and no bridge "
+                f"re-attaches; the model does not describe the recovery from a stretch this fast and far "
+                f"(make it slower or smaller)")
 
 
 def _with_start_load(seg: Segment, start: float) -> Segment:

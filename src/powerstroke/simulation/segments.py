@@ -70,11 +70,12 @@ def build_segments(protocol: Protocol, V_m: float) -> list[Segment]:
             t += step.recovery
         elif isinstance(step, LengthTrace):
             times, lengths = np.asarray(step.time), np.asarray(step.length)
-            fine = float(np.min(np.diff(times)))
-            slopes = np.diff(lengths) / np.diff(times)
+            pieces = np.diff(times)
+            slopes = np.diff(lengths) / pieces
             for j, slope in enumerate(slopes):  # piecewise linear: one constant-velocity segment per piece
+                # sampled at the piece's own resolution: one tiny piece must not set the sampling of all
                 segments.append(Segment(t + times[j], t + times[j + 1], label, i, velocity=float(slope),
-                                        max_step=min(0.5, fine)))
+                                        max_step=min(0.5, float(pieces[j]))))
             t += step.duration
         elif isinstance(step, LoadClamp):
             mass_T0 = step.load if step.mass is None else step.mass
