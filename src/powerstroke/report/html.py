@@ -2,6 +2,11 @@
 
 Pictures are embedded (base64 PNG), so the file can be mailed or archived alone; the SVG and
 CSV beside it are linked.
+
+The page is made from string.Template templates by ``fill`` and ``join``, which escape every value
+(html.escape) unless it is ``Html`` that they made themselves: a check's words, a caption, a
+parameter set's name or a file name cannot reach the page as markup. The standard library rather
+than jinja2: one fixed page needs no template language, and autoescaping is these two functions.
 """
 
 from __future__ import annotations
@@ -9,48 +14,76 @@ from __future__ import annotations
 import base64
 import html
 from pathlib import Path
+from string import Template
 
 from .checktable import STATUS
 
+
+class Html(str):
+    """Markup made by ``fill`` or ``join``: inserted as it is. Any other value is text, and is escaped."""
+
+
+def _text(value) -> str:
+    return value if isinstance(value, Html) else html.escape(str(value), quote=True)
+
+
+def fill(template: str, **values) -> Html:
+    """``template`` (string.Template: $name) with every value escaped unless it is Html made here: the
+    one way a value (a check's words, a caption, a parameter or file name) reaches the page."""
+    return Html(Template(template).substitute({key: _text(value) for key, value in values.items()}))
+
+
+def join(parts, sep: str = "") -> Html:
+    """The parts one after the other (``sep`` is markup), each escaped unless it is Html."""
+    return Html(sep.join(_text(part) for part in parts))
+
+
 STATUS_KEY = {word: key for key, word in STATUS.items()}  #: table word -> CSS class and count key
-IDENTITY_WHAT = "a definition, the thesis's own arithmetic from its parameters, or a value a parameter was set to meet"
-IDENTITY_NOTE = (f"Consistency identities ({IDENTITY_WHAT}): they check that powerstroke reads the thesis as it "
-                 "computed, and are not counted as reproduced.")
+IDENTITY_WHAT = Html("a definition, the thesis's own arithmetic from its parameters, or a value a parameter was set to meet")
+IDENTITY_NOTE = Html(f"Consistency identities ({IDENTITY_WHAT}): they check that powerstroke reads the thesis "
+                     "as it computed, and are not counted as reproduced.")
 
 
-def expected_text(row: dict) -> str:
-    e, tol = row["reference"], row["tolerance"]
-    return {"rel": f"{e:.6g} &plusmn; {100 * tol:.3g}%", "abs": f"{e:.6g} &plusmn; {tol:.3g}",
-            "max": f"&le; {e:.4g}", "min": f"&ge; {e:.4g}"}[row["comparison"]]
+EXPECTED = {"rel": "$e &plusmn; $tol%", "abs": "$e &plusmn; $tol", "max": "&le; $e", "min": "&ge; $e"}
 
 
-def _esc(text: str) -> str:
-    return html.escape(str(text), quote=True)
+def expected_text(row: dict) -> Html:
+    e, tol, compare = row["reference"], row["tolerance"], row["comparison"]
+    return fill(EXPECTED[compare], e=f"{e:.6g}" if compare in ("rel", "abs") else f"{e:.4g}",
+                tol=f"{100 * tol:.3g}" if compare == "rel" else f"{tol:.3g}")
 
 
-def _check_table(rows: list[dict]) -> str:
+CHECK_ROW = ("<tr class='$key'><td>$claim</td><td>$where</td><td>$expected</td><td>$model</td>"
+             "<td class='status'>$status</td><td>$source</td><td>$why</td></tr>")
+
+
+def _check_table(rows: list[dict]) -> Html:
     out = []
     for row in rows:
-        key = STATUS_KEY[row["status"]]
-        why = _esc(row["reason"]) + (f" <em>Known failure: {_esc(row['known_failure'])}</em>" if row["known_failure"] else "")
-        out.append(f"<tr class='{key}'><td>{_esc(row['claim'])}</td><td>{_esc(row['where'])}</td>"
-                   f"<td>{expected_text(row)}</td><td>{row['model']:.5g}</td><td class='status'>{_esc(row['status'])}</td>"
-                   f"<td>{_esc(row['source'])}</td><td>{why}</td></tr>")
-    return ("<table class='checks'><tr><th>quantity</th><th>where</th><th>thesis or data</th><th>powerstroke</th>"
-            "<th>result</th><th>source</th><th>tolerance: reason</th></tr>" + "".join(out) + "</table>")
+        why = (fill("$reason <em>Known failure: $known</em>", reason=row["reason"], known=row["known_failure"])
+               if row["known_failure"] else row["reason"])
+        out.append(fill(CHECK_ROW, key=STATUS_KEY[row["status"]], claim=row["claim"], where=row["where"],
+                        expected=expected_text(row), model=f"{row['model']:.5g}", status=row["status"],
+                        source=row["source"], why=why))
+    return fill("<table class='checks'><tr><th>quantity</th><th>where</th><th>thesis or data</th><th>powerstroke</th>"
+                "<th>result</th><th>source</th><th>tolerance: reason</th></tr>$rows</table>", rows=join(out))
 
 
-def _check_tables(rows: list[dict]) -> str:
+def _check_tables(rows: list[dict]) -> Html:
     """Predictions and data first; consistency identities in their own table, said not to count."""
     reproduced = [r for r in rows if r["kind"] != "identity"]
     identities = [r for r in rows if r["kind"] == "identity"]
     parts = [_check_table(reproduced)] if reproduced else []
     if identities:
-        parts += [f"<p class='note'>{IDENTITY_NOTE}</p>", _check_table(identities)]
-    return "".join(parts) or "<p class='note'>No quantitative check belongs here.</p>"
+        parts += [fill("<p class='note'>$note</p>", note=IDENTITY_NOTE), _check_table(identities)]
+    return join(parts) or Html("<p class='note'>No quantitative check belongs here.</p>")
 
 
-def fit_section(fits) -> str:
+FIT_ROW = ("<tr><td>$group</td><td>$name [$unit]</td><td>$estimate</td><td>$se</td><td>$printed</td>"
+           "<td>$deviation</td><td>$flag</td></tr>")
+
+
+def fit_section(fits) -> Html:
     """The re-identification table: each group's estimates beside the printed values.
 
     ``fits``: (group name, FitResult or None, note) in order; None when the group was not run.
@@ -58,23 +91,23 @@ def fit_section(fits) -> str:
     rows = []
     for name, fit, note in fits:
         if fit is None:
-            rows.append(f"<tr><td>{_esc(name)}</td><td colspan='6' class='note'>{_esc(note)}</td></tr>")
+            rows.append(fill("<tr><td>$group</td><td colspan='6' class='note'>$note</td></tr>", group=name, note=note))
             continue
         for i, par in enumerate(fit.names):
             dev = fit.deviation[i]
-            flag = fit.identifiability[i] if fit.not_identifiable[i] else ""
-            big = abs(dev) > 0.10
-            rows.append(
-                f"<tr><td>{_esc(name) if i == 0 else ''}</td><td>{_esc(par)} [{_esc(fit.units[i])}]</td>"
-                f"<td>{fit.estimates[i]:.4g}</td><td>{fit.standard_errors[i]:.2g}</td><td>{fit.printed[i]:.4g}</td>"
-                f"<td>{'<b>' if big else ''}{100 * dev:+.1f}%{'</b>' if big else ''}</td><td>{_esc(flag)}</td></tr>")
-    return ("<h2 id='fits'>Re-identification from the reference data</h2>"
-            "<p>Each thesis group refitted (Levenberg-Marquardt, <code>powerstroke fit</code>) to the bundled "
-            "reference data, starting from the thesis's values. Deviations above 10% are in bold; each is "
-            "explained in <a href='fitting.md'>the fitting record</a> (section 'Deviations above 10 %'). "
-            "The SEs of feature fits scale with the assumed tolerances.</p>"
-            "<table><tr><th>group</th><th>parameter</th><th>estimate</th><th>SE</th><th>printed</th>"
-            "<th>deviation</th><th>not identifiable</th></tr>" + "".join(rows) + "</table>")
+            deviation = f"{100 * dev:+.1f}%"
+            rows.append(fill(FIT_ROW, group=name if i == 0 else "", name=par, unit=fit.units[i],
+                             estimate=f"{fit.estimates[i]:.4g}", se=f"{fit.standard_errors[i]:.2g}",
+                             printed=f"{fit.printed[i]:.4g}",
+                             deviation=fill("<b>$d</b>", d=deviation) if abs(dev) > 0.10 else deviation,
+                             flag=fit.identifiability[i] if fit.not_identifiable[i] else ""))
+    return fill("<h2 id='fits'>Re-identification from the reference data</h2>"
+                "<p>Each thesis group refitted (Levenberg-Marquardt, <code>powerstroke fit</code>) to the bundled "
+                "reference data, starting from the thesis's values. Deviations above 10% are in bold; each is "
+                "explained in <a href='fitting.md'>the fitting record</a> (section 'Deviations above 10 %'). "
+                "The SEs of feature fits scale with the assumed tolerances.</p>"
+                "<table><tr><th>group</th><th>parameter</th><th>estimate</th><th>SE</th><th>printed</th>"
+                "<th>deviation</th><th>not identifiable</th></tr>$rows</table>", rows=join(rows))
 
 
 def _counts(rows: list[dict]) -> dict[str, int]:
@@ -84,12 +117,14 @@ def _counts(rows: list[dict]) -> dict[str, int]:
     return counts
 
 
-def _summary_row(label: str, c: dict[str, int]) -> str:
-    return (f"<tr><td>{label}</td><td>{sum(c.values())}</td><td>{c['pass']}</td>"
-            f"<td>{c['fail']}</td><td>{c['known']}</td><td>{c['unexpected']}</td></tr>")
+SUMMARY_ROW = "<tr><td>$label</td><td>$total</td><td>$pass</td><td>$fail</td><td>$known</td><td>$unexpected</td></tr>"
 
 
-SUMMARY_HEAD = ("<tr><th>{}</th><th>checks</th><th>pass</th><th>fail</th><th>known failure</th>"
+def _summary_row(label, c: dict[str, int]) -> Html:
+    return fill(SUMMARY_ROW, label=label, total=sum(c.values()), **c)
+
+
+SUMMARY_HEAD = ("<tr><th>$what</th><th>checks</th><th>pass</th><th>fail</th><th>known failure</th>"
                 "<th>unexpected pass</th></tr>")
 
 
@@ -103,8 +138,37 @@ img { max-width: 100%; } .caption { font-style: italic; } .note { color: #555; f
 """
 
 
+PAGE = """<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'><title>powerstroke reproduction report</title>
+<style>$css</style></head><body>
+<h1>Reproduction of the thesis's chapters 4 and 5</h1>
+<p>$meta</p>
+<p>Every curve is computed from the model's equations and the identified parameters; nothing is tuned \
+to a target. How the OCR'd thesis was read, and where powerstroke departs from it, is in the \
+<a href='thesis-decoding.md'>decoding record</a>. The checks below are the same list the test suite \
+runs (<code>powerstroke.validation</code>), and the same rows as <a href='checks.csv'>checks.csv</a>.</p>
+<h2>Summary</h2>
+<p>Predictions and data: <b>$r_pass</b> checks pass, <b>$r_fail</b> fail, <b>$r_known</b> are known failures \
+(documented non-reproductions), <b>$r_unexpected</b> known failures now pass.</p>
+<p>Consistency identities: <b>$i_pass</b> hold, <b>$i_fail</b> fail, <b>$i_known</b> are known failures, \
+<b>$i_unexpected</b> known failures now pass. They are not counted as reproduced: each is $identity_what.</p>
+<table>$kind_head$kind_rows</table>
+<table>$figure_head$figure_rows</table>
+$sections<h2 id='other'>Values without a figure</h2>
+$other
+</body></html>"""
+
+FIGURE = """<h2 id='fig$number'>Fig. $number</h2>
+<p class='caption'>Thesis caption: $caption</p>
+<p>Conditions: $conditions</p>
+$notes<img alt='Fig. $number' src='data:image/png;base64,$png'>
+<p><a href='$stem.svg'>SVG</a> &middot; <a href='$stem.csv'>CSV of the plotted data</a></p>
+$checks
+"""
+
+
 def write_report(path: Path, figures, rows: list[dict], meta: dict[str, str], extra_sections=()) -> None:
-    """``figures``: FigureData in order, drawn beside ``path`` as <stem>.png/.svg/.csv; ``rows``: checktable.check_rows."""
+    """``figures``: FigureData in order, drawn beside ``path`` as <stem>.png/.svg/.csv; ``rows``: checktable.check_rows.
+    ``extra_sections``: Html (``fit_section``); a plain string is escaped as text."""
     by_figure: dict[str, list[dict]] = {}
     for row in rows:
         by_figure.setdefault(row["figure"], []).append(row)
@@ -112,40 +176,19 @@ def write_report(path: Path, figures, rows: list[dict], meta: dict[str, str], ex
     identity = _counts([r for r in rows if r["kind"] == "identity"])
     kind_rows = [_summary_row(kind, _counts([r for r in rows if r["kind"] == kind]))
                  for kind in ("prediction", "data", "identity")]
-    figure_rows = [(f"#fig{fig.number}", f"Fig. {fig.number}", fig.number) for fig in figures]
-    figure_rows.append(("#other", "values without a figure", ""))
-    summary_rows = [_summary_row(f"<a href='{href}'>{label}</a>", _counts(by_figure.get(key, [])))
-                    for href, label, key in figure_rows]
-    parts = [
-        "<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'><title>powerstroke reproduction report</title>",
-        f"<style>{CSS}</style></head><body>",
-        "<h1>Reproduction of the thesis's chapters 4 and 5</h1>",
-        "<p>" + "<br>".join(f"<b>{_esc(k)}</b>: {_esc(v)}" for k, v in meta.items()) + "</p>",
-        "<p>Every curve is computed from the model's equations and the identified parameters; nothing is tuned "
-        "to a target. How the OCR'd thesis was read, and where powerstroke departs from it, is in the "
-        "<a href='thesis-decoding.md'>decoding record</a>. The checks below are the same list the test suite "
-        "runs (<code>powerstroke.validation</code>), and the same rows as <a href='checks.csv'>checks.csv</a>.</p>",
-        "<h2>Summary</h2>",
-        f"<p>Predictions and data: <b>{reproduced['pass']}</b> checks pass, <b>{reproduced['fail']}</b> fail, "
-        f"<b>{reproduced['known']}</b> are known failures (documented non-reproductions), "
-        f"<b>{reproduced['unexpected']}</b> known failures now pass.</p>",
-        f"<p>Consistency identities: <b>{identity['pass']}</b> hold, <b>{identity['fail']}</b> fail, "
-        f"<b>{identity['known']}</b> are known failures, <b>{identity['unexpected']}</b> known failures now pass. "
-        f"They are not counted as reproduced: each is {IDENTITY_WHAT}.</p>",
-        "<table>" + SUMMARY_HEAD.format("kind") + "".join(kind_rows) + "</table>",
-        "<table>" + SUMMARY_HEAD.format("figure") + "".join(summary_rows) + "</table>",
-        *extra_sections,
-    ]
+    links = [(fill("<a href='#fig$n'>Fig. $n</a>", n=fig.number), fig.number) for fig in figures]
+    links.append((Html("<a href='#other'>values without a figure</a>"), ""))
+    figure_rows = [_summary_row(label, _counts(by_figure.get(key, []))) for label, key in links]
+    sections = [fill("$section\n", section=part) for part in extra_sections]
     for fig in figures:
         png = (path.parent / f"{fig.stem}.png").read_bytes()
-        parts += [
-            f"<h2 id='fig{fig.number}'>Fig. {fig.number}</h2>",
-            f"<p class='caption'>Thesis caption: {_esc(fig.caption)}</p>",
-            f"<p>Conditions: {_esc(fig.conditions)}</p>",
-            *(f"<p class='note'>Note: {_esc(n)}</p>" for n in fig.notes),
-            f"<img alt='Fig. {fig.number}' src='data:image/png;base64,{base64.b64encode(png).decode()}'>",
-            f"<p><a href='{fig.stem}.svg'>SVG</a> &middot; <a href='{fig.stem}.csv'>CSV of the plotted data</a></p>",
-            _check_tables(by_figure.get(fig.number, [])),
-        ]
-    parts += ["<h2 id='other'>Values without a figure</h2>", _check_tables(by_figure.get("", [])), "</body></html>"]
-    path.write_text("\n".join(parts))
+        notes = [fill("<p class='note'>Note: $note</p>\n", note=n) for n in fig.notes]
+        sections.append(fill(FIGURE, number=fig.number, caption=fig.caption, conditions=fig.conditions,
+                             notes=join(notes), png=base64.b64encode(png).decode(), stem=fig.stem,
+                             checks=_check_tables(by_figure.get(fig.number, []))))
+    page = fill(PAGE, css=Html(CSS), meta=join([fill("<b>$k</b>: $v", k=k, v=v) for k, v in meta.items()], "<br>"),
+                **{f"r_{k}": v for k, v in reproduced.items()}, **{f"i_{k}": v for k, v in identity.items()},
+                identity_what=IDENTITY_WHAT, kind_head=fill(SUMMARY_HEAD, what="kind"), kind_rows=join(kind_rows),
+                figure_head=fill(SUMMARY_HEAD, what="figure"), figure_rows=join(figure_rows),
+                sections=join(sections), other=_check_tables(by_figure.get("", [])))
+    path.write_text(page)
