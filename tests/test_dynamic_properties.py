@@ -4,7 +4,10 @@ Loads are drawn up to 1.3 times the fibre's own tetanic force at the drawn pCa, 
 length. A load the fibre cannot hold at that moment (heavier, applied fast to a short light
 fibre, or right after a short activation) pulls x_bar past the highest steady extension, where
 F of Eq. 4.45 is extrapolated beyond V_m and falls to zero, and the fibre is pulled apart (no
-passive element holds it). powerstroke stops such a run with a one-line NumericalError. A fast
+passive element holds it). powerstroke stops such a run with a one-line NumericalError: "exceeds
+what it can hold" when the load is more than the fibre bears, "overshoots into a stretch past
+yield" when it is not but the clamp's swing stretched the fibre past the yield (the same runaway,
+told apart since issue 14; tests/test_load_clamps.py). A fast
 stretch can carry x_bar to the pole of Eq. 5.10 beyond the yield, where the model is not
 defined: an OutsideModelError. These are the only refusals this test accepts (docs/thesis-decoding.md
 sections 8 and 14).
@@ -57,11 +60,12 @@ def test_any_valid_protocol_gives_a_finite_physical_result(data):
     try:
         r = simulate(protocol_from_dict(data))
     except NumericalError as err:
-        # The two refusals allowed, each in one line: a load the fibre cannot hold at that moment (for
-        # instance right after a short activation) pulls it past its yield; a fast stretch carries
-        # x_bar to Eq. 5.10's pole (OutsideModelError, model.transient.eq_5_10_pole).
+        # The two refusals allowed, each in one line: the fibre pulled past its yield, by a load it cannot
+        # hold at that moment (for instance right after a short activation) or by the clamp's swing; a
+        # fast stretch carries x_bar to Eq. 5.10's pole (OutsideModelError, model.transient.eq_5_10_pole).
         message = str(err)
-        assert ("exceeds what it can hold" in message or isinstance(err, OutsideModelError)) and "\n" not in message
+        runaway = "exceeds what it can hold" in message or "overshoots into a stretch past yield" in message
+        assert (runaway or isinstance(err, OutsideModelError)) and "\n" not in message
         return
     for name in ("tension", "N_s", "x_bar", "velocity", "F", "G", "length"):
         assert np.all(np.isfinite(getattr(r, name))), name

@@ -39,7 +39,8 @@ def join(parts, sep: str = "") -> Html:
 
 
 STATUS_KEY = {word: key for key, word in STATUS.items()}  #: table word -> CSS class and count key
-IDENTITY_WHAT = Html("a definition, the thesis's own arithmetic from its parameters, or a value a parameter was set to meet")
+IDENTITY_WHAT = Html("a definition, the thesis's own arithmetic from its parameters, or a value a parameter was set "
+                     "to meet")
 IDENTITY_NOTE = Html(f"Consistency identities ({IDENTITY_WHAT}): they check that powerstroke reads the thesis "
                      "as it computed, and are not counted as reproduced.")
 

@@ -164,7 +164,7 @@ def _integrate_compiled(seg, y, slack, c, floor, tolerances, counter, stats, chu
     status = info[cc.I_STATUS]
     if status != cc.OK:
         if status == cc.RUNAWAY_STATUS:
-            raise _runaway(seg, t_info)
+            raise _runaway(seg, t_info, c, [block])
         if status == cc.CHATTER:
             raise NumericalError(f"{seg.label}: the fibre switches between slack and taut without end")
         what = f"needs more than {MAX_STEPS} steps" if status == cc.TOO_MANY_STEPS else "is not advancing"
@@ -195,7 +195,7 @@ def _integrate_segment(seg, y, slack, c, floor, tolerances, counter, stats, chun
             stats["slack_entries"] += 1
         mode = Mode(seg, slack, floor, pinned)
         if seg.load_controlled and _overloaded(t, y, mode, c) > 0.0:
-            raise _runaway(seg, t)
+            raise _runaway(seg, t, c, chunks)
         second = _runaway_event(mode, c) if seg.load_controlled else _slack_event(mode, c, floor)
         sol = solve_ivp(rhs, (t, seg.t1), y, method="LSODA", args=(mode, c, counter),
                         events=[_pin_event(mode, c), second], rtol=rtol, atol=atol, max_step=seg.max_step)
@@ -213,7 +213,7 @@ def _integrate_segment(seg, y, slack, c, floor, tolerances, counter, stats, chun
             pinned = not pinned
             y[X_BAR] = 0.0 if pinned else y[X_BAR]
         elif seg.load_controlled:
-            raise _runaway(seg, t)
+            raise _runaway(seg, t, c, chunks)
         else:  # slack entry or exit
             slack = not slack
             stats["slack_entries"] += slack
@@ -250,11 +250,47 @@ def _free_x_dot(t, y, mode: Mode, c: Constants) -> float:
     return derivatives(max(y[X_BAR], 0.0), y[N_S], v, c).x_dot
 
 
-def _runaway(seg: Segment, t: float) -> NumericalError:
+def _runaway(seg: Segment, t: float, c: Constants, blocks=()) -> NumericalError:
+    """The one-line error of a load clamp that pulls the fibre apart, saying why: the load exceeds
+    the most any steady state holds (or what the fibre bore when the clamp began), or it does not
+    and the moving mass swung the fibre into a stretch past the highest steady extension. ``blocks``:
+    sample blocks (compiled.ROW_* rows) that hold this segment's samples up to ``t``."""
+    from ..model.transient import x_ss  # only a refusal needs the steady curve (docs/thesis-decoding.md)
+
+    x_steady, rates = python_function(x_ss), python_function(reference_F_G)  # x_ss's callees compile once: 0.3 s
+
+    def steady_tension(v_ref):  # [T0] on the steady curve at reference velocity v_ref (Eqs. 4.23, 4.43-4.46)
+        F, G = rates(v_ref, c)
+        n = F / (F + G) * c.n_scale if F + G > 0.0 else 0.0
+        return (c.k * c.Z * n * x_steady(v_ref, c) * c.x_scale + c.A46 * v_ref * c.sc1) / c.T0
+
+    held = [steady_tension(v) for v in np.linspace(0.0, c.v_peak, 200)]
+    iso, most, load, start = held[0], max(held), seg.load[1], seg.load[0]
+    head = f"{seg.label}: at t = {t:.6g} ms the fibre is pulled apart (stretched faster than {RUNAWAY_SPEED:g} um/s)"
+    capacity = f"isometric {iso:.3g} T0, at most {most:.3g} T0 while lengthening steadily"
+    if load > most:
+        return NumericalError(f"{head}; the load ({load:g} T0) exceeds what it can hold at this activation "
+                              f"({capacity})")
+    if load > start and start < 0.9 * iso:  # still activating, or just released: it bears less than it will
+        return NumericalError(f"{head}; the load ({load:g} T0) exceeds what it can hold at this moment: it bore "
+                              f"{start:.3g} T0 when the clamp began ({capacity} once activated)")
+    samples = [b[:, (b[cc.ROW_SEGMENT] == seg.step_index) & (b[cc.ROW_T] >= seg.t0)] for b in blocks]
+    samples = np.concatenate(samples, axis=1) if samples else np.zeros((cc.ROWS, 0))
+    x_peak = c.x_peak * c.x_scale
+    beyond = np.nonzero(samples[cc.ROW_X_BAR] >= x_peak)[0]
+    speed = samples[cc.ROW_VELOCITY, beyond[0]] if beyond.size else RUNAWAY_SPEED
+    change = "a load step" if seg.load[2] <= 0.0 else f"a {seg.load[2]:g} ms load ramp"
+    if seg.mass > MASSLESS:
+        cause = (f"after {change} the moving mass ({seg.mass:.3g} T0 ms^2/nm per half-sarcomere: it grows with "
+                 f"the mass and the muscle length) swings the fibre")
+        remedy = "a lighter mass, a shorter muscle, a slower ramp or viscosity damps the swing"
+    else:
+        cause = f"with no moving mass {change} makes the fibre bear the load before its bridges can attach: it"
+        remedy = "a slower ramp or viscosity lets the bridges follow"
     return NumericalError(
-        f"{seg.label}: at t = {t:.6g} ms the fibre is stretched faster than {RUNAWAY_SPEED:g} um/s per "
-        f"half-sarcomere beyond its yield; the load ({seg.load[1]:g} T0) exceeds what it can hold at this activation"
-    )
+        f"{head}; the load ({load:g} T0) is within what it can hold ({capacity}), but {cause} overshoots into a "
+        f"stretch past yield: at {speed:.3g} um/s, beyond the fastest steady stretch ({c.v_peak * c.sc1:.3g} um/s), "
+        f"it passed the highest steady extension ({x_peak:.4g} nm); {remedy}")
 
 
 def _overloaded(t, y, mode: Mode, c: Constants) -> float:
