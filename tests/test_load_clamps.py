@@ -15,6 +15,7 @@ import numpy as np
 import pytest
 
 from powerstroke import THESIS, NumericalError, steady_state
+from powerstroke.cli import main
 from powerstroke.model.transient import build_constants
 from powerstroke.protocols.schema import HALF_SARCOMERE_NM, Activate, Hold, LoadClamp, Protocol
 from powerstroke.simulation import simulate
@@ -53,7 +54,8 @@ def test_the_issue_case_overshoots_and_says_so():
     message = refusal(Protocol(steps=(Hold(1.0), LoadClamp(0.4, 0.0, 100.0, 0.05, 0.0, 10 * MM))))
     assert OVERSHOOT in message and EXCEEDS not in message
     assert message.startswith("step[2] load_clamp: at t = ")
-    assert "the load (0.4 T0) is within what it can hold" in message and "after a load step" in message
+    assert "the load (0.4 T0) is within what it can hold" in message
+    assert "after a load step the moving mass" in message and "swings the fibre, which overshoots" in message
     assert "(0.0485 T0 ms^2/nm per half-sarcomere" in message
     iso, most = capacity()
     assert stated_capacity(message) == pytest.approx((iso, most), abs=0.005)  # 3 significant digits
@@ -86,3 +88,16 @@ def test_a_load_above_what_a_fresh_fibre_bears_exceeds_it_at_this_moment():
     assert EXCEEDS + " at this moment" in message and OVERSHOOT not in message
     bore = float(re.search(r"it bore ([\d.]+) T0 when the clamp began", message).group(1))
     assert bore < 0.9 * capacity()[0]
+
+
+def test_the_issue_case_from_the_command_line(tmp_path, capsys):
+    """`powerstroke run` on the issue's clamp: exit code 2, one line naming the step and the overshoot, nothing
+    written."""
+    path = tmp_path / "clamp.toml"
+    path.write_text('[[step]]\nkind = "hold"\nduration = "1 ms"\n\n[[step]]\nkind = "load_clamp"\nload = 0.4\n'
+                    'mass = 0.05\nmuscle_length = "10 mm"\nduration = "30 ms"\n')
+    out = tmp_path / "out"
+    assert main(["run", str(path), "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "step[2] load_clamp: " in err and OVERSHOOT in err and EXCEEDS not in err
+    assert not out.exists()

@@ -282,7 +282,7 @@ def _runaway(seg: Segment, t: float, c: Constants, blocks=()) -> NumericalError:
     change = "a load step" if seg.load[2] <= 0.0 else f"a {seg.load[2]:g} ms load ramp"
     if seg.mass > MASSLESS:
         cause = (f"after {change} the moving mass ({seg.mass:.3g} T0 ms^2/nm per half-sarcomere: it grows with "
-                 f"the mass and the muscle length) swings the fibre")
+                 f"the mass and the muscle length) swings the fibre, which")
         remedy = "a lighter mass, a shorter muscle, a slower ramp or viscosity damps the swing"
     else:
         cause = f"with no moving mass {change} makes the fibre bear the load before its bridges can attach: it"
