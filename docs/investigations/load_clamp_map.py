@@ -59,7 +59,7 @@ def main() -> None:
     print("letters: . followed, o overshoots past yield, X exceeds capacity, p Eq. 5.10's pole")
     for viscosity, ramp in itertools.product(VISCOSITIES, RAMPS_MS):
         kind = "step" if ramp == 0.0 else f"{ramp:g} ms ramp"
-        print(f"\n{kind}, viscosity {viscosity:g} T0/V_m; loads " + " ".join(f"{x:g}" for x in LOADS))
+        print(f"\n{kind}, viscosity {viscosity:g} T0/V_m\n")
         print("| mass [T0] | muscle | " + " | ".join(f"{x:g}" for x in LOADS) + " |")
         print("| --- | --- | " + " | ".join("---" for _ in LOADS) + " |")
         for mass, mm in itertools.product(MASSES, MUSCLES_MM):
