@@ -193,7 +193,7 @@ LOAD_CONDITIONS = {
 
 def _load_change(conditions, load, p, **changes):
     """One load change of the named conditions with some of them changed; None if the fibre is lost
-    (stretched past its yield: it cannot hold the load, experiments.load_clamp raises)."""
+    (stretched past its yield by an overload or an overshoot: experiments.load_clamp raises)."""
     kw = {**LOAD_CONDITIONS[conditions][1], **changes}
     try:
         return load_clamp(load, kw.pop("duration_ms"), kw.pop("muscle_length_mm"), params=p, **kw)
