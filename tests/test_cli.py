@@ -234,3 +234,64 @@ def test_steps_refuses_a_temperature_the_model_was_not_identified_at(capsys):
     assert main(["steps", "--amplitude", "-2", "--duration", "0.2", "--temperature", "20"]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "--temperature 20 degC is outside the allowed range [0, 10] degC" in err
+
+
+# Issue 14, limits and ranges: a bare unit, a recovery too short for T2, a velocity beyond the steady model.
+
+def test_a_bare_unit_is_not_read_as_one(capsys):
+    """pint reads "um/s" as 1 um/s: a quantity without a number is refused, wherever units are read."""
+    assert main(["steady", "--velocity", "um/s"]) == 2
+    captured = capsys.readouterr()
+    assert captured.out == ""
+    assert captured.err == ("powerstroke: error: argument --velocity: 'um/s' has no number; write the value and "
+                            "its unit, like \"2.1 nm/ms\"\n")
+    assert main(["params", "--set", "V_m=um/s"]) == 2
+    assert capsys.readouterr().err.splitlines() == [
+        "powerstroke: error: --set: V_m: 'um/s' has no number; write the value and its unit, like \"2.1 nm/ms\""]
+
+
+def test_a_bare_unit_in_a_protocol_file_is_refused(tmp_path, capsys):
+    protocol = tmp_path / "p.toml"
+    protocol.write_text('[[step]]\nkind = "hold"\nduration = "ms"\n')
+    assert main(["run", str(protocol), "--out", str(tmp_path / "out")]) == 2
+    err = capsys.readouterr().err.splitlines()
+    assert err == [f"powerstroke: error: {protocol}: step[1].duration: 'ms' has no number; write the value and its "
+                   "unit, like \"2.1 ms\""]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["p.toml"]
+
+
+def test_a_dimensionless_quantity_of_the_wrong_dimension_names_what_is_expected():
+    """The message ended in "convertible to " and nothing after it (the protocol loader patched it)."""
+    from powerstroke.errors import ParameterError
+    from powerstroke.units import to_internal
+
+    with pytest.raises(ParameterError) as err:
+        to_internal("3 nm", "", "pca")
+    assert str(err.value) == "pca: '3 nm' has the wrong dimension; expected a number (dimensionless)"
+
+
+@pytest.mark.parametrize("recovery", ["1e-9", "1e-300", "9.99"])
+def test_a_recovery_too_short_to_read_T2_is_refused(recovery, capsys):
+    """1e-9 ms printed T2 as nan with exit 0; 1e-300 ms failed inside t1_t2 ("step_end ... outside the
+    record"). T2 needs x_bar back at rest, the end of phase 2 (2-5 ms, FHS 1977): at least 10 ms."""
+    assert main(["steps", "--amplitude", "-2", "--recovery", recovery]) == 2
+    captured = capsys.readouterr()
+    assert captured.out == ""
+    assert captured.err == (f"powerstroke: error: --recovery {float(recovery):g} ms is too short to read T2: allowed are "
+                            "at least 10 ms, twice the longest phase 2 (2-5 ms, FHS 1977)\n")
+
+
+def test_the_shortest_allowed_recovery_reads_T2(capsys):
+    assert main(["steps", "--amplitude", "-2", "--recovery", "10"]) == 0
+    row = capsys.readouterr().out.splitlines()[1].split()
+    assert 0.0 < float(row[3]) < 1.0 and 2.0 <= float(row[4]) <= 5.0  # T2 below T0; phase 2 in FHS's 2-5 ms
+
+
+def test_a_velocity_beyond_the_steady_model_is_refused(capsys):
+    """1e300 um/s exited 0 with numpy overflow warnings. Above about 1.72 V_m F of Eq. 4.45 is negative."""
+    assert main(["steady", "--velocity", "1e300"]) == 2
+    captured = capsys.readouterr()
+    assert captured.out == ""
+    assert captured.err == ("powerstroke: error: velocity 1e+300 um/s is outside the steady model's range [-2.205, "
+                            "3.608] um/s: beyond 3.608 um/s (1.72 V_m) F of Eq. 4.45, fitted up to V_m = 2.1 um/s, "
+                            "falls to zero\n")

@@ -25,6 +25,9 @@ from .simulation.run import SimulationResult
 HOLD_BEFORE_MS = 1.0  #: isometric hold before each step (the run starts in the isometric steady state)
 FLOOR_SLACK = 1e-4  #: [T0] T1 counts as at the floor within this (the solver's slack at the floor event)
 LINEAR_STEPS_NM = (1.0, 2.0)  #: 'small steps' over which T1 is nearly linear (FHS 1977): t1_chord_ratio
+#: [ms] the shortest recovery after a length step: T2 is read when x_bar is back at its isometric value, the
+#: end of phase 2, which lasts 2-5 ms (Ford, Huxley & Simmons 1977, as Sec. 5.2 quotes them); twice the longest
+MIN_RECOVERY_MS = 10.0
 CACHE_SIZE = 1024  #: runs kept in memory; a step run with 40 ms of recovery is a few hundred kB
 
 
@@ -46,8 +49,9 @@ def length_step(amplitude_nm: float, duration_ms: float, recovery_ms: float = 40
     problem = length_step_problem(amplitude_nm, duration_ms)
     if problem:
         raise InputError(f"length step: {problem}")
-    if recovery_ms <= 0:
-        raise InputError(f"--recovery must be positive, got {recovery_ms:g} ms")
+    if not recovery_ms >= MIN_RECOVERY_MS:
+        raise InputError(f"--recovery {recovery_ms:g} ms is too short to read T2: allowed are at least "
+                         f"{MIN_RECOVERY_MS:g} ms, twice the longest phase 2 (2-5 ms, FHS 1977)")
     temperature = params.temperature_ref if temperature_C is None else temperature_C
     _check_temperature(temperature)
     protocol = Protocol(steps=(Hold(HOLD_BEFORE_MS), LengthStep(amplitude_nm, duration_ms, recovery_ms)),

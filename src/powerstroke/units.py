@@ -11,6 +11,7 @@ table column names its unit on the way out. Nothing inside the model converts un
 
 from __future__ import annotations
 
+import re
 import sys
 from functools import lru_cache
 
@@ -41,8 +42,9 @@ def registry():
 def to_internal(text: str | float | int, unit: str, name: str) -> float:
     """Convert a user-written quantity such as ``"2.1 um/s"`` to the internal ``unit``.
 
-    A bare number is accepted only for dimensionless parameters (``unit`` of "" or "1").
-    Raises ParameterError naming the parameter and the allowed dimension.
+    A bare number is accepted only for dimensionless parameters (``unit`` of "" or "1"), and a
+    bare unit never (pint reads "um/s" as 1 um/s). Raises ParameterError naming the parameter and
+    the allowed dimension.
     """
     dimensionless = unit in ("", "1", "rad")
     if isinstance(text, bool):
@@ -61,6 +63,8 @@ def to_internal(text: str | float | int, unit: str, name: str) -> float:
         quantity = _parse(ureg, str(text).strip())
     except Exception:
         raise ParameterError(f"{name}: cannot read {text!r} as a quantity; write it like \"2.1 um/s\"") from None
+    if not _STARTS_WITH_NUMBER.match(str(text)):
+        raise ParameterError(f"{name}: {text!r} has no number; write the value and its unit, like \"2.1 {unit or '1'}\"")
     if not isinstance(quantity, pint.Quantity):  # pint returns a plain number for "3"
         quantity = ureg.Quantity(float(quantity), "")
     if quantity.dimensionless and not dimensionless:
@@ -70,9 +74,12 @@ def to_internal(text: str | float | int, unit: str, name: str) -> float:
     try:
         return float(quantity.to(unit or "").magnitude)
     except pint.DimensionalityError:
-        raise ParameterError(
-            f"{name}: {text!r} has the wrong dimension; expected a quantity convertible to {unit}"
-        ) from None
+        expected = f"a quantity convertible to {unit}" if unit else "a number (dimensionless)"
+        raise ParameterError(f"{name}: {text!r} has the wrong dimension; expected {expected}") from None
+
+
+#: a quantity begins with its number (pint would read a bare "um/s" as 1 um/s): digits, or inf/nan to refuse later
+_STARTS_WITH_NUMBER = re.compile(r"\s*[+-]?(\d|\.\d|inf|nan)", re.IGNORECASE)
 
 
 def _parse(ureg, text: str):

@@ -86,8 +86,9 @@ def steady_state(
     """Steady state at sliding velocities ``velocity_um_s`` (um/s per half-sarcomere, + = stretch),
     at [ATP] ``atp_mM`` (default: the parameter set's reference, atp_ref).
 
-    Valid from the zero-tension shortening speed (1.05 V_m) upward; stretch faster than V_m
-    extrapolates the thesis's fits and is flagged in ``extrapolated``. A pint Quantity (velocity,
+    Valid from the zero-tension shortening speed (1.05 V_m) to ``max_stretch_speed`` (about 1.7 V_m
+    with the thesis's set); stretch faster than V_m extrapolates the thesis's fits and is flagged in
+    ``extrapolated``. A pint Quantity (velocity,
     [ATP], sarcomere length) is converted to these units, not stripped of its unit.
     """
     p = params
@@ -146,9 +147,25 @@ def _fraction(F, G):
     return np.divide(F, total, out=np.zeros_like(total), where=total > 0)
 
 
+def max_stretch_speed(p: ParameterSet = THESIS) -> float:
+    """The fastest steady stretch [um/s] the model describes: the first velocity above V_m at which
+    F of Eq. 4.45, a polynomial fitted up to V_m (the end of the thesis's chapter-4 curves), falls
+    to zero. Beyond it no bridge stays attached and the tension reads 0, which is not a stretched
+    muscle's steady state. Searched on a grid of V_m / 1000 up to 10 V_m (the limit if F stays positive)."""
+    v = p.V_m * np.linspace(1.0, 10.0, 9001)
+    gone = np.flatnonzero(reference_rates(v, p)[0] <= 0.0)
+    return float(v[gone[0] - 1] if gone.size else v[-1])
+
+
 def _check_velocity(v, p: ParameterSet):
     if not np.all(np.isfinite(v)):
         raise InputError("velocity must be finite")
+    v_max = max_stretch_speed(p)
+    if np.any(v > v_max):
+        raise InputError(
+            f"velocity {v.max():g} um/s is outside the steady model's range [{-p.zero_tension_speed * p.V_m:g}, "
+            f"{v_max:.4g}] um/s: beyond {v_max:.4g} um/s ({v_max / p.V_m:.3g} V_m) F of Eq. 4.45, fitted up to "
+            f"V_m = {p.V_m:g} um/s, falls to zero")
     v_min = -p.zero_tension_speed * p.V_m
     if np.any(v < v_min * (1 + 1e-12)):
         raise InputError(
