@@ -288,10 +288,17 @@ def test_the_shortest_allowed_recovery_reads_T2(capsys):
 
 
 def test_a_velocity_beyond_the_steady_model_is_refused(capsys):
-    """1e300 um/s exited 0 with numpy overflow warnings. Above about 1.72 V_m F of Eq. 4.45 is negative."""
+    """1e300 um/s exited 0 with numpy overflow warnings; the steady model's range ends at 2 V_m."""
     assert main(["steady", "--velocity", "1e300"]) == 2
     captured = capsys.readouterr()
     assert captured.out == ""
     assert captured.err == ("powerstroke: error: velocity 1e+300 um/s is outside the steady model's range [-2.205, "
-                            "3.608] um/s: beyond 3.608 um/s (1.72 V_m) F of Eq. 4.45, fitted up to V_m = 2.1 um/s, "
-                            "falls to zero\n")
+                            "4.2] um/s (-1.05 to 2 V_m): the thesis's curves stop at V_m = 2.1 um/s and their fits are "
+                            "extrapolated no further than 2 V_m\n")
+
+
+def test_a_stretch_where_no_bridge_stays_attached_says_so(capsys):
+    """Above about 1.72 V_m F of Eq. 4.45 is negative, clipped to 0: the tension of 0 is noted, not silent."""
+    assert main(["steady", "--velocity", "4.0"]) == 0
+    assert capsys.readouterr().err.splitlines()[-1] == ("note: above 3.608 um/s (1.72 V_m) F of Eq. 4.45 is zero: no "
+                                                        "bridge stays attached and the tension is 0")

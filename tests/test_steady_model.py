@@ -36,11 +36,7 @@ def test_overlap_is_zero_outside_and_A01_at_optimum():
 
 
 def test_N_s_stays_within_zero_and_Z():
-    """Over the whole range steady_state accepts (to 2 V_m before issue 14; above max_stretch_speed,
-    about 1.72 V_m, it is now refused: test_the_fastest_steady_stretch_is_where_F_of_Eq_4_45_reaches_zero)."""
-    from powerstroke.model.steady import max_stretch_speed
-
-    v = np.linspace(-1.05 * THESIS.V_m, max_stretch_speed(THESIS), 300)
+    v = np.linspace(-1.05, 2.0, 300) * THESIS.V_m
     for kw in ({}, {"atp_mM": 0.0}, {"pca": 9.0}, {"sarcomere_length_um": 1.5}):
         s = steady_state(v, **kw)
         assert np.all(s.N_s >= 0) and np.all(s.N_s <= s.Z + 1e-12), kw
@@ -80,13 +76,19 @@ def test_bad_conditions_are_refused(kwargs, fragment):
     assert fragment in str(err.value)
 
 
-def test_the_fastest_steady_stretch_is_where_F_of_Eq_4_45_reaches_zero():
-    """Above it F < 0 (clipped to 0): no bridge attached, a tension of 0 that no stretched muscle has."""
+def test_the_steady_model_ends_at_twice_V_m():
+    """1e300 um/s overflowed numpy; the range ends at 2 V_m (MAX_STRETCH_V_M), past the thesis's V_m."""
+    assert steady_state([2.0 * THESIS.V_m]).extrapolated[0]
+    for v in (2.0 * THESIS.V_m * (1 + 1e-9), 1e300):
+        with pytest.raises(InputError, match="outside the steady model's range"):
+            steady_state([v])
+
+
+def test_no_bridge_stays_attached_above_max_stretch_speed():
+    """max_stretch_speed is where F of Eq. 4.45 reaches zero, on its grid of V_m / 1000."""
     from powerstroke.model.steady import max_stretch_speed
 
     v = max_stretch_speed(THESIS)
-    assert THESIS.V_m < v
-    assert reference_rates(v, THESIS)[0] > 0 > reference_rates(v + THESIS.V_m / 1000, THESIS)[0]  # the grid's step
-    assert steady_state([v]).tension[0] > 0
-    with pytest.raises(InputError, match="outside the steady model's range"):
-        steady_state([v + THESIS.V_m / 1000])
+    assert THESIS.V_m < v < 2 * THESIS.V_m
+    assert reference_rates(v, THESIS)[0] > 0 >= reference_rates(v + THESIS.V_m / 1000, THESIS)[0]
+    assert steady_state([v]).tension[0] > 0 and steady_state([v + THESIS.V_m / 1000]).tension[0] == 0

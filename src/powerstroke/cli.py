@@ -86,6 +86,9 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("protocol", type=Path, metavar="PROTOCOL.toml")
     run.add_argument("--out", type=Path, required=True, metavar="DIR",
                      help="folder for timeseries.csv/.parquet, summary.json and tension_length.png")
+    run.add_argument("--sample-ms", type=_number("ms"), default=None, metavar="MS",
+                     help="keep at most one sample per MS ms outside length steps, and every event and step "
+                     "boundary (default: every sample); a run of more than 5e6 samples needs it")
     add_parameter_options(run)
 
     steps = sub.add_parser("steps", help="Ford-Huxley-Simmons ladder of length steps from an isometric tetanus")
@@ -124,7 +127,7 @@ def _run_steady(args) -> int:
     import numpy as np
 
     from .analysis.table import format_table, steady_table, write_csv
-    from .model.steady import steady_state
+    from .model.steady import max_stretch_speed, steady_state
     from .output import Outputs, check_file_target
 
     p = parameters_from_args(args)
@@ -160,6 +163,10 @@ def _run_steady(args) -> int:
     if s.extrapolated.any():
         print(f"note: stretch faster than V_m = {p.V_m:g} um/s extrapolates the thesis's fits (column 'extrapolated')",
               file=sys.stderr)
+    detached = max_stretch_speed(p)
+    if np.any(velocities > detached):
+        print(f"note: above {detached:.4g} um/s ({detached / p.V_m:.3g} V_m) F of Eq. 4.45 is zero: no bridge stays "
+              "attached and the tension is 0", file=sys.stderr)
     return 0
 
 
@@ -168,11 +175,23 @@ def _run_protocol(args) -> int:
     from .protocols import load_protocol
     from .simulation import simulate
 
+    from .simulation.run import estimate_run, refuse_too_large
+
     protocol = load_protocol(args.protocol)  # validated before anything is written
     p = parameters_from_args(args)
     if args.out.exists() and not args.out.is_dir():
         raise InputError(f"--out {args.out} exists and is not a directory")
-    result = simulate(protocol, p, progress=_progress if sys.stderr.isatty() else None)
+    if args.sample_ms is not None and args.sample_ms <= 0:
+        raise InputError(f"argument --sample-ms: must be a positive number of ms, got {args.sample_ms:g}")
+    estimate = estimate_run(protocol, p, args.sample_ms)
+    try:
+        refuse_too_large(estimate, "--sample-ms")
+    except InputError as err:
+        raise InputError(f"{args.protocol}: {err}") from None
+    if estimate.large:
+        print(f"note: {args.protocol}: {estimate.line()} (estimated); --sample-ms MS keeps one sample per MS ms "
+              "outside length steps", file=sys.stderr)
+    result = simulate(protocol, p, progress=_progress if sys.stderr.isatty() else None, sample_ms=args.sample_ms)
     for path in write_run(result, args.out):
         print(f"wrote {path}")
     return 0

@@ -16,7 +16,11 @@ def summarize(result) -> dict:
 
     Two end tensions, named apart: each step's ``final_tension_T0_mean_last_5pct`` (time-weighted
     mean over the last 5 % of the step, robust to a residual oscillation) and the run's
-    ``final.tension_T0_last_sample`` (the last point written)."""
+    ``final.tension_T0_last_sample`` (the last point written).
+
+    A run thinned with ``simulate(..., sample_ms=...)`` (recorded as ``solver.sample_ms``) keeps its
+    length steps whole, so T1, T2 and phase 2 are unchanged; the rise time, the final means and a load
+    clamp's oscillation are read off the thinned samples, as coarse as ``sample_ms``."""
     T = result.tension / result.T0
     steps = []
     for index, step in enumerate(result.protocol.steps):

@@ -30,6 +30,10 @@ from .rates import reference_rates
 PCA_RANGE = (0.0, 14.0)
 ATP_RANGE_MM = (0.0, 100.0)
 SARCOMERE_RANGE_UM = (0.5, 5.0)
+#: [V_m] the fastest stretch steady_state accepts. The thesis's chapter-4 curves end at V_m; beyond it the
+#: fits are extrapolated (flagged), and above max_stretch_speed (about 1.72 V_m) F is zero. Twice V_m is the
+#: range the package's property tests have always covered; far beyond it numpy overflowed (1e300 um/s).
+MAX_STRETCH_V_M = 2.0
 
 
 @dataclass(frozen=True)
@@ -86,9 +90,9 @@ def steady_state(
     """Steady state at sliding velocities ``velocity_um_s`` (um/s per half-sarcomere, + = stretch),
     at [ATP] ``atp_mM`` (default: the parameter set's reference, atp_ref).
 
-    Valid from the zero-tension shortening speed (1.05 V_m) to ``max_stretch_speed`` (about 1.7 V_m
-    with the thesis's set); stretch faster than V_m extrapolates the thesis's fits and is flagged in
-    ``extrapolated``. A pint Quantity (velocity,
+    Valid from the zero-tension shortening speed (1.05 V_m) to MAX_STRETCH_V_M (2 V_m) of stretch;
+    stretch faster than V_m extrapolates the thesis's fits and is flagged in ``extrapolated`` (above
+    ``max_stretch_speed``, about 1.72 V_m, F is zero and so is the tension). A pint Quantity (velocity,
     [ATP], sarcomere length) is converted to these units, not stripped of its unit.
     """
     p = params
@@ -148,11 +152,11 @@ def _fraction(F, G):
 
 
 def max_stretch_speed(p: ParameterSet = THESIS) -> float:
-    """The fastest steady stretch [um/s] the model describes: the first velocity above V_m at which
-    F of Eq. 4.45, a polynomial fitted up to V_m (the end of the thesis's chapter-4 curves), falls
-    to zero. Beyond it no bridge stays attached and the tension reads 0, which is not a stretched
-    muscle's steady state. Searched on a grid of V_m / 1000 up to 10 V_m (the limit if F stays positive)."""
-    v = p.V_m * np.linspace(1.0, 10.0, 9001)
+    """The stretch [um/s] above which no bridge stays attached: the first velocity above V_m at which
+    F of Eq. 4.45, a polynomial fitted up to V_m (the end of the thesis's chapter-4 curves), falls to
+    zero (it is clipped there, and the tension reads 0). Searched on a grid of V_m / 1000 up to
+    MAX_STRETCH_V_M (returned if F stays positive). About 1.72 V_m with the thesis's set."""
+    v = p.V_m * np.linspace(1.0, MAX_STRETCH_V_M, 1001)
     gone = np.flatnonzero(reference_rates(v, p)[0] <= 0.0)
     return float(v[gone[0] - 1] if gone.size else v[-1])
 
@@ -160,18 +164,17 @@ def max_stretch_speed(p: ParameterSet = THESIS) -> float:
 def _check_velocity(v, p: ParameterSet):
     if not np.all(np.isfinite(v)):
         raise InputError("velocity must be finite")
-    v_max = max_stretch_speed(p)
-    if np.any(v > v_max):
-        raise InputError(
-            f"velocity {v.max():g} um/s is outside the steady model's range [{-p.zero_tension_speed * p.V_m:g}, "
-            f"{v_max:.4g}] um/s: beyond {v_max:.4g} um/s ({v_max / p.V_m:.3g} V_m) F of Eq. 4.45, fitted up to "
-            f"V_m = {p.V_m:g} um/s, falls to zero")
-    v_min = -p.zero_tension_speed * p.V_m
+    v_min, v_max = -p.zero_tension_speed * p.V_m, MAX_STRETCH_V_M * p.V_m
     if np.any(v < v_min * (1 + 1e-12)):
         raise InputError(
             f"velocity {v.min():g} um/s is faster shortening than the zero-tension speed "
             f"{v_min:g} um/s ({p.zero_tension_speed:g} V_m); no steady state exists there"
         )
+    if np.any(v > v_max * (1 + 1e-12)):
+        raise InputError(
+            f"velocity {v.max():g} um/s is outside the steady model's range [{v_min:g}, {v_max:g}] um/s "
+            f"({-p.zero_tension_speed:g} to {MAX_STRETCH_V_M:g} V_m): the thesis's curves stop at V_m = {p.V_m:g} um/s "
+            f"and their fits are extrapolated no further than {MAX_STRETCH_V_M:g} V_m")
 
 
 def _check_range(name, value, bounds, unit):

@@ -9,10 +9,10 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .._jit import python_function
-from ..errors import NumericalError, OutsideModelError
+from ..errors import InputError, NumericalError, OutsideModelError
 from ..model.transient import Constants, build_constants, derivatives, eq_5_10_pole, reference_F_G, tension
 from ..parameters import THESIS, ParameterSet
-from ..protocols.schema import Protocol
+from ..protocols.schema import LengthStep, Protocol
 from . import compiled as cc
 from .segments import Segment, build_segments
 from .system import MASSLESS, N_S, SLACK, V_A, X_BAR, Mode, rhs, sliding_velocity
@@ -25,6 +25,15 @@ MAX_STEPS = 2_000_000  #: per segment in the compiled engine; a segment that nee
 _COMPILED_METHOD = cc.AUTO  #: tests set compiled.DP or compiled.ROSENBROCK to check each method alone
 _COMPILED_STATS = (("steps", cc.I_STEPS), ("rejected", cc.I_REJECTED), ("stiff_steps", cc.I_STIFF_STEPS),
                    ("method_switches", cc.I_SWITCHES))
+# Long runs (issue 14). Measured on the development machine: a 1e6 ms hold gives 1.0e6 samples; simulate takes
+# 0.62 s with the compiled engine, `powerstroke run` 13.5 s in all (about 4.6 s of it start-up, compile cache and
+# figure), writes 75 MB of CSV and 13 MB of parquet, and peaks at 749 MB of resident memory.
+SIMULATE_S_PER_SIMULATED_S = 6.2e-4  #: [s of wall time per s simulated] a hold, compiled engine
+WRITE_S_PER_SAMPLE = 8.9e-6  #: [s] `run`'s table, summary and figure, per sample
+OUTPUT_BYTES_PER_SAMPLE = 88.0  #: timeseries.csv and timeseries.parquet
+MEMORY_BYTES_PER_SAMPLE = 750.0  #: peak resident memory of `run`, per sample
+LARGE_SAMPLES, LARGE_OUTPUT_BYTES = 1e6, 50e6  #: `run` prints its estimate on stderr above either
+MAX_SAMPLES = 5e6  #: refused beyond (about 3.8 GB of memory); a coarser sample_ms brings a run below it
 _COLUMNS = (("t", cc.ROW_T), ("N_s", cc.ROW_N_S), ("x_bar", cc.ROW_X_BAR), ("length", cc.ROW_LENGTH),
             ("velocity", cc.ROW_VELOCITY), ("tension", cc.ROW_TENSION), ("theta_dot", cc.ROW_THETA_DOT),
             ("F", cc.ROW_F), ("G", cc.ROW_G))
@@ -71,17 +80,114 @@ def initial_state(c: Constants) -> np.ndarray:
     return y
 
 
+@dataclass(frozen=True)
+class RunEstimate:
+    """What a run will cost, from its protocol's segments and the costs measured above (rough)."""
+
+    samples: int  #: output samples
+    fine_samples: int  #: of them inside length steps (ramp and recovery), which sample_ms never thins
+    coarse_ms: float  #: [ms] of protocol that sample_ms thins
+    output_bytes: float  #: timeseries.csv and timeseries.parquet
+    memory_bytes: float  #: peak resident memory
+    seconds: float  #: simulating and writing
+
+    @property
+    def large(self) -> bool:
+        return self.samples > LARGE_SAMPLES or self.output_bytes > LARGE_OUTPUT_BYTES
+
+    def line(self) -> str:
+        return (f"about {self.samples:.2g} samples, {self.output_bytes / 1e6:.0f} MB of output, "
+                f"{self.memory_bytes / 1e9:.1f} GB of memory and {self.seconds:.0f} s")
+
+
+def _thinnable(seg: Segment, protocol: Protocol) -> bool:
+    """sample_ms thins every segment but a length step's ramp and recovery: T1 is read from the ramp's fine
+    grid and T2 from the recovery (analysis.transients.t1_t2), which need every sample."""
+    return not isinstance(protocol.steps[seg.step_index], LengthStep)
+
+
+def _sample_dt(seg: Segment, protocol: Protocol, sample_ms: float | None) -> float:
+    """The output spacing of ``seg``: its own (seg.max_step) or, where it is thinned, sample_ms if coarser."""
+    if sample_ms is None or not _thinnable(seg, protocol):
+        return seg.max_step
+    return max(seg.max_step, sample_ms)
+
+
+def estimate_run(protocol: Protocol, params: ParameterSet = THESIS, sample_ms: float | None = None) -> RunEstimate:
+    """Samples, output size, memory and time of ``simulate(protocol, params, sample_ms=sample_ms)`` and of
+    writing it (``powerstroke run``), before running it."""
+    fine, coarse, coarse_ms = 0, 0, 0.0
+    segments = build_segments(protocol, params.V_m)
+    for seg in segments:
+        spacing = seg.quintic[1] / STEP_SAMPLES if seg.quintic is not None else _sample_dt(seg, protocol, sample_ms)
+        n = math.ceil((seg.t1 - seg.t0) / spacing) + 1
+        if _thinnable(seg, protocol):
+            coarse, coarse_ms = coarse + n, coarse_ms + seg.t1 - seg.t0
+        else:
+            fine += n
+    samples = fine + coarse
+    seconds = segments[-1].t1 * 1e-3 * SIMULATE_S_PER_SIMULATED_S + samples * WRITE_S_PER_SAMPLE
+    return RunEstimate(samples, fine, coarse_ms, samples * OUTPUT_BYTES_PER_SAMPLE, samples * MEMORY_BYTES_PER_SAMPLE,
+                       seconds)
+
+
+def refuse_too_large(estimate: RunEstimate, option: str = "sample_ms") -> None:
+    """InputError if the run needs more than MAX_SAMPLES samples, naming ``option`` and a value that fits."""
+    if estimate.samples <= MAX_SAMPLES:
+        return
+    limit = (f"needs {estimate.line()}, beyond the limit of {MAX_SAMPLES:.0g} samples (about "
+             f"{MAX_SAMPLES * MEMORY_BYTES_PER_SAMPLE / 1e9:.1f} GB of memory)")
+    room = MAX_SAMPLES / 2 - estimate.fine_samples  # half the limit: the segments' end points and events
+    if room <= 0:
+        raise InputError(f"this protocol {limit}; its length steps, whose samples {option} does not thin, alone "
+                         f"need {estimate.fine_samples:.2g}: shorten their recoveries")
+    coarsest = 10.0 ** math.ceil(math.log10(estimate.coarse_ms / room))
+    raise InputError(f"this protocol {limit}; give {option} {coarsest:g} (ms) or coarser, which keeps one sample per "
+                     f"that many ms outside length steps")
+
+
+def _check_sample_ms(sample_ms, option: str = "sample_ms") -> None:
+    if sample_ms is not None and not (isinstance(sample_ms, (int, float)) and 0.0 < sample_ms < math.inf):
+        raise InputError(f"{option} must be a positive, finite number of ms, got {sample_ms!r}")
+
+
+def _thin(block: np.ndarray, sample_ms: float) -> np.ndarray:
+    """At most one sample per sample_ms bin of ``block`` (one segment), keeping its first and last samples and
+    both samples around every change of the slack flag, of x_bar pinned at 0 and of D at its bound (events)."""
+    t = block[cc.ROW_T]
+    if t.size <= 2:
+        return block
+    keep = np.zeros(t.size, dtype=bool)
+    keep[0] = keep[-1] = True
+    bins = np.floor((t - t[0]) / sample_ms)
+    keep[1:] |= bins[1:] > bins[:-1]
+    flags = np.stack([block[cc.ROW_SLACK], block[cc.ROW_D_BOUND], block[cc.ROW_X_BAR] <= 0.0])
+    change = np.any(flags[:, 1:] != flags[:, :-1], axis=0)
+    keep[1:] |= change
+    keep[:-1] |= change
+    return block if keep.all() else block[:, keep]
+
+
 def simulate(protocol: Protocol, params: ParameterSet = THESIS, rtol: float = RTOL, atol: float = ATOL,
-             progress=None, engine: str = "compiled") -> SimulationResult:
+             progress=None, engine: str = "compiled", sample_ms: float | None = None) -> SimulationResult:
     """Integrate ``protocol`` step by step; returns states, outputs and solver statistics.
 
     ``engine``: "compiled" integrates every segment with the numba engine (simulation/compiled.py:
     Dormand-Prince, switching to Rodas5P where the segment is stiff); "lsoda" uses scipy's LSODA
     throughout, driven from Python (the reference the compiled engine is tested against).
     ``progress(done_ms, total_ms)``, if given, is called after every segment.
+
+    ``sample_ms``: keep at most one output sample per ``sample_ms`` ms outside length steps (their ramps
+    and recoveries keep every sample, for T1 and T2), and every event and segment boundary; thinned as
+    each segment's block comes back, so that memory falls too. The solver's steps do not depend on the
+    sampling; events are looked for at every step's end and at each sample on the dense output, so that
+    only an event and its reversal inside one solver step could be missed. A run of more than MAX_SAMPLES
+    samples is refused.
     """
     if engine not in ("compiled", "lsoda"):
         raise ValueError(f"engine must be 'compiled' or 'lsoda', got {engine!r}")
+    _check_sample_ms(sample_ms)
+    refuse_too_large(estimate_run(protocol, params, sample_ms))
     started = time.perf_counter()
     c = build_constants(params, protocol.pca, protocol.atp_mM, protocol.sarcomere_length_um, protocol.temperature_C)
     floor = protocol.tension_floor * c.T0
@@ -105,13 +211,17 @@ def simulate(protocol: Protocol, params: ParameterSet = THESIS, rtol: float = RT
                 y[V_A] = sliding_velocity(seg.t0, y, Mode(seg, False, floor), c)
         first = len(chunks)
         if engine == "compiled":
-            y, slack = _integrate_compiled(seg, y, slack, c, floor, (rtol, atol), counter, stats, chunks)
+            y, slack = _integrate_compiled(seg, y, slack, c, floor, (rtol, atol), counter, stats, chunks,
+                                           _sample_dt(seg, protocol, sample_ms))
         else:
             y, slack = _integrate_segment(seg, y, slack, c, floor, (rtol, atol), counter, stats, chunks, protocol)
         _refuse_beyond_pole(seg, chunks[first:], pole, c)
+        if sample_ms is not None and _thinnable(seg, protocol):
+            chunks[first:] = [_thin(block, sample_ms) for block in chunks[first:]]
         if progress is not None:
             progress(seg.t1, segments[-1].t1)
     stats["D_clipped"] = counter[0]
+    stats["sample_ms"] = sample_ms
     stats["wall_time_s"] = time.perf_counter() - started
     data = np.concatenate(chunks, axis=1) if len(chunks) > 1 else chunks[0]
     # Segments and events restart the solver at the point where the last piece ended: keep one sample per time.
@@ -154,12 +264,13 @@ def _spec(seg: Segment, floor: float) -> np.ndarray:
     return spec
 
 
-def _integrate_compiled(seg, y, slack, c, floor, tolerances, counter, stats, chunks):
+def _integrate_compiled(seg, y, slack, c, floor, tolerances, counter, stats, chunks, sample_dt):
     """One segment with the compiled engine (simulation/compiled.py), from state ``y`` and slack
-    flag ``slack``. Returns the end state and whether the fibre is slack at the end."""
+    flag ``slack``, sampled every ``sample_dt`` ms on the dense output (and at every step's end).
+    Returns the end state and whether the fibre is slack at the end."""
     y = y.copy()
     pinned = bool(y[X_BAR] <= 0.0)  # released inside if x_bar is free to rise
-    block, y, info, t_info = cc.integrate(_spec(seg, floor), y, c, tolerances[0], tolerances[1], seg.max_step,
+    block, y, info, t_info = cc.integrate(_spec(seg, floor), y, c, tolerances[0], tolerances[1], sample_dt,
                                           bool(slack), pinned, MAX_STEPS, _COMPILED_METHOD)
     status = info[cc.I_STATUS]
     if status != cc.OK:
