@@ -61,7 +61,7 @@ def test_a_long_run_prints_its_estimate_in_one_line(tmp_path, capsys, monkeypatc
     protocol = _hold_file(tmp_path, "2000 ms")
     assert main(["run", str(protocol), "--out", str(tmp_path / "out")]) == 0
     notes = [line for line in capsys.readouterr().err.splitlines() if line.startswith("note: ")]
-    assert notes[0] == (f"note: {protocol}: about 2e+03 samples, 0 MB of output, 0.0 GB of memory and 0 s (estimated); "
+    assert notes[0] == (f"note: {protocol}: about 2e+03 samples, 0 MB of output, 0.3 GB of memory and 0 s (estimated); "
                         "--sample-ms MS keeps one sample per MS ms outside length steps")
 
 
@@ -71,7 +71,7 @@ def test_beyond_the_limit_the_run_is_refused_naming_the_option(tmp_path, capsys)
     captured = capsys.readouterr()
     assert captured.out == ""
     assert captured.err == (f"powerstroke: error: {protocol}: this protocol needs about 1e+07 samples, 880 MB of output, "
-                            "7.5 GB of memory and 95 s, beyond the limit of 5e+06 samples (about 3.8 GB of memory); give "
+                            "4.8 GB of memory and 95 s, beyond the limit of 5e+06 samples (about 2.5 GB of memory); give "
                             "--sample-ms 10 (ms) or coarser, which keeps one sample per that many ms outside length steps\n")
     assert sorted(p.name for p in tmp_path.iterdir()) == ["hold.toml"]
     assert estimate_run(Protocol(steps=(Hold(1e7),)), sample_ms=10.0).samples <= MAX_SAMPLES  # the advice fits

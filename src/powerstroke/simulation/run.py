@@ -27,13 +27,14 @@ _COMPILED_STATS = (("steps", cc.I_STEPS), ("rejected", cc.I_REJECTED), ("stiff_s
                    ("method_switches", cc.I_SWITCHES))
 # Long runs (issue 14). Measured on the development machine: a 1e6 ms hold gives 1.0e6 samples; simulate takes
 # 0.62 s with the compiled engine, `powerstroke run` 13.5 s in all (about 4.6 s of it start-up, compile cache and
-# figure), writes 75 MB of CSV and 13 MB of parquet, and peaks at 749 MB of resident memory.
+# figure, as for a 1e5 ms hold), writes 75 MB of CSV and 13 MB of parquet, and peaks at 749 MB of resident memory
+# (a 1e5 ms hold: 326 MB; with --sample-ms 10, 1e6 ms peaks at 350 MB and writes 9 MB in 5.1 s).
 SIMULATE_S_PER_SIMULATED_S = 6.2e-4  #: [s of wall time per s simulated] a hold, compiled engine
 WRITE_S_PER_SAMPLE = 8.9e-6  #: [s] `run`'s table, summary and figure, per sample
 OUTPUT_BYTES_PER_SAMPLE = 88.0  #: timeseries.csv and timeseries.parquet
-MEMORY_BYTES_PER_SAMPLE = 750.0  #: peak resident memory of `run`, per sample
+MEMORY_BASE_BYTES, MEMORY_BYTES_PER_SAMPLE = 3.0e8, 450.0  #: peak resident memory of `run`: imports, then per sample
 LARGE_SAMPLES, LARGE_OUTPUT_BYTES = 1e6, 50e6  #: `run` prints its estimate on stderr above either
-MAX_SAMPLES = 5e6  #: refused beyond (about 3.8 GB of memory); a coarser sample_ms brings a run below it
+MAX_SAMPLES = 5e6  #: refused beyond (about 2.5 GB of memory); a coarser sample_ms brings a run below it
 _COLUMNS = (("t", cc.ROW_T), ("N_s", cc.ROW_N_S), ("x_bar", cc.ROW_X_BAR), ("length", cc.ROW_LENGTH),
             ("velocity", cc.ROW_VELOCITY), ("tension", cc.ROW_TENSION), ("theta_dot", cc.ROW_THETA_DOT),
             ("F", cc.ROW_F), ("G", cc.ROW_G))
@@ -127,8 +128,8 @@ def estimate_run(protocol: Protocol, params: ParameterSet = THESIS, sample_ms: f
             fine += n
     samples = fine + coarse
     seconds = segments[-1].t1 * 1e-3 * SIMULATE_S_PER_SIMULATED_S + samples * WRITE_S_PER_SAMPLE
-    return RunEstimate(samples, fine, coarse_ms, samples * OUTPUT_BYTES_PER_SAMPLE, samples * MEMORY_BYTES_PER_SAMPLE,
-                       seconds)
+    return RunEstimate(samples, fine, coarse_ms, samples * OUTPUT_BYTES_PER_SAMPLE,
+                       MEMORY_BASE_BYTES + samples * MEMORY_BYTES_PER_SAMPLE, seconds)
 
 
 def refuse_too_large(estimate: RunEstimate, option: str = "sample_ms") -> None:
@@ -136,7 +137,7 @@ def refuse_too_large(estimate: RunEstimate, option: str = "sample_ms") -> None:
     if estimate.samples <= MAX_SAMPLES:
         return
     limit = (f"needs {estimate.line()}, beyond the limit of {MAX_SAMPLES:.0g} samples (about "
-             f"{MAX_SAMPLES * MEMORY_BYTES_PER_SAMPLE / 1e9:.1f} GB of memory)")
+             f"{(MEMORY_BASE_BYTES + MAX_SAMPLES * MEMORY_BYTES_PER_SAMPLE) / 1e9:.1f} GB of memory)")
     room = MAX_SAMPLES / 2 - estimate.fine_samples  # half the limit: the segments' end points and events
     if room <= 0:
         raise InputError(f"this protocol {limit}; its length steps, whose samples {option} does not thin, alone "
