@@ -74,3 +74,27 @@ def test_bad_conditions_are_refused(kwargs, fragment):
     with pytest.raises(InputError) as err:
         steady_state(**kwargs)
     assert fragment in str(err.value)
+
+
+def test_the_steady_model_ends_where_the_steady_x_bar_peaks():
+    """1e300 um/s overflowed numpy; with the thesis's set the range ends at the stretch rate where the steady
+    x_bar peaks (beyond it Eq. 4.23 has no steady state; at least 2 V_m), checked against the curve itself."""
+    from powerstroke.model.steady import highest_steady_stretch
+
+    top = highest_steady_stretch(THESIS)
+    x = steady_state(np.linspace(0.9, 1.0, 11) * top).x_bar
+    assert np.all(np.diff(x) > 0)  # still rising up to it
+    assert steady_state([2.0 * THESIS.V_m]).extrapolated[0]
+    for v in (top * (1 + 1e-9), 1e300):
+        with pytest.raises(InputError, match="outside the steady model's range"):
+            steady_state([v])
+
+
+def test_no_bridge_stays_attached_above_max_stretch_speed():
+    """max_stretch_speed is where F of Eq. 4.45 reaches zero, on its grid of V_m / 1000."""
+    from powerstroke.model.steady import max_stretch_speed
+
+    v = max_stretch_speed(THESIS)
+    assert THESIS.V_m < v < 2 * THESIS.V_m
+    assert reference_rates(v, THESIS)[0] > 0 >= reference_rates(v + THESIS.V_m / 1000, THESIS)[0]
+    assert steady_state([v]).tension[0] > 0 and steady_state([v + THESIS.V_m / 1000]).tension[0] == 0

@@ -30,6 +30,8 @@ from .rates import reference_rates
 PCA_RANGE = (0.0, 14.0)
 ATP_RANGE_MM = (0.0, 100.0)
 SARCOMERE_RANGE_UM = (0.5, 5.0)
+#: [V_m] how far max_stretch_speed searches for the zero of F (Eq. 4.45) above V_m
+MAX_STRETCH_V_M = 2.0
 
 
 @dataclass(frozen=True)
@@ -86,8 +88,10 @@ def steady_state(
     """Steady state at sliding velocities ``velocity_um_s`` (um/s per half-sarcomere, + = stretch),
     at [ATP] ``atp_mM`` (default: the parameter set's reference, atp_ref).
 
-    Valid from the zero-tension shortening speed (1.05 V_m) upward; stretch faster than V_m
-    extrapolates the thesis's fits and is flagged in ``extrapolated``. A pint Quantity (velocity,
+    Valid from the zero-tension shortening speed (1.05 V_m) to the larger of 2 V_m and highest_steady_stretch
+    (4.5 V_m with the thesis's set) of stretch;
+    stretch faster than V_m extrapolates the thesis's fits and is flagged in ``extrapolated`` (above
+    ``max_stretch_speed``, about 1.72 V_m, F is zero and so is the tension). A pint Quantity (velocity,
     [ATP], sarcomere length) is converted to these units, not stripped of its unit.
     """
     p = params
@@ -146,15 +150,39 @@ def _fraction(F, G):
     return np.divide(F, total, out=np.zeros_like(total), where=total > 0)
 
 
+def max_stretch_speed(p: ParameterSet = THESIS) -> float:
+    """The stretch [um/s] above which no bridge stays attached: the first velocity above V_m at which
+    F of Eq. 4.45, a polynomial fitted up to V_m (the end of the thesis's chapter-4 curves), falls to
+    zero (it is clipped there, and the tension reads 0). Searched on a grid of V_m / 1000 up to
+    MAX_STRETCH_V_M (returned if F stays positive). About 1.72 V_m with the thesis's set."""
+    v = p.V_m * np.linspace(1.0, MAX_STRETCH_V_M, 1001)
+    gone = np.flatnonzero(reference_rates(v, p)[0] <= 0.0)
+    return float(v[gone[0] - 1] if gone.size else v[-1])
+
+
 def _check_velocity(v, p: ParameterSet):
     if not np.all(np.isfinite(v)):
         raise InputError("velocity must be finite")
-    v_min = -p.zero_tension_speed * p.V_m
+    # the fits' extrapolation to 2 V_m, or further where the dynamic model's steady curve goes on rising
+    v_min, v_max = -p.zero_tension_speed * p.V_m, max(MAX_STRETCH_V_M * p.V_m, highest_steady_stretch(p))
     if np.any(v < v_min * (1 + 1e-12)):
         raise InputError(
             f"velocity {v.min():g} um/s is faster shortening than the zero-tension speed "
             f"{v_min:g} um/s ({p.zero_tension_speed:g} V_m); no steady state exists there"
         )
+    if np.any(v > v_max * (1 + 1e-12)):
+        raise InputError(
+            f"velocity {v.max():g} um/s is outside the steady model's range [{v_min:g}, {v_max:.4g}] um/s: the "
+            f"larger of 2 V_m and the stretch rate where the steady x_bar of Eq. 4.23 peaks ({v_max / p.V_m:.3g} V_m); "
+            f"above V_m = {p.V_m:g} um/s the thesis's fits are extrapolated")
+
+
+def highest_steady_stretch(p: ParameterSet = THESIS) -> float:
+    """[um/s] The stretch rate at which the steady x_bar (Eq. 4.23 with Eqs. 4.41-4.42) peaks: no steady
+    state is faster (the dynamic model's v_peak; 9.55 um/s, 4.5 V_m, with the thesis's set)."""
+    from .transient import build_constants  # the steady curve's landmarks are computed there once
+
+    return build_constants(p).v_peak
 
 
 def _check_range(name, value, bounds, unit):
