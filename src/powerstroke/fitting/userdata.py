@@ -231,7 +231,7 @@ def read_user_csv(path: str | Path, kind: str | None = None) -> UserData | Lengt
     if kind is not None and kind not in KINDS:
         raise InputError(f"{where}: unknown kind {kind!r}; allowed: {', '.join(KINDS)}")
     try:
-        text = path.read_text()
+        text = path.read_text(encoding="utf-8-sig")  # a byte-order mark (a CSV saved by Excel) is dropped
     except FileNotFoundError:
         raise InputError(f"{where}: no such data file") from None
     except IsADirectoryError:
@@ -248,7 +248,7 @@ def read_user_csv(path: str | Path, kind: str | None = None) -> UserData | Lengt
             comments.append(stripped.lstrip("#").strip())
             continue
         try:
-            fields = next(csv.reader(io.StringIO(line), skipinitialspace=True))
+            fields = next(csv.reader(io.StringIO(line), skipinitialspace=True, strict=True))  # an unclosed quote
         except csv.Error as err:
             raise InputError(f"{where}, line {number}: not valid CSV ({err})") from None
         rows.append((number, [f.strip() for f in fields]))

@@ -34,8 +34,11 @@ class Parameter:
 
     def check(self, value: float) -> float:
         lo, hi = self.bounds
-        if not math.isfinite(value) or not (lo <= value <= hi):
-            unit = f" {self.unit}" if self.unit else ""
+        unit = f" {self.unit}" if self.unit else ""
+        if not math.isfinite(value):  # NaN is not "outside" anything: say what is wrong
+            raise ParameterError(f"{self.name}: must be a finite number, got {value:g}{unit}; allowed: "
+                                 f"[{lo:g}, {hi:g}]{unit} ({self.description})")
+        if not (lo <= value <= hi):
             raise ParameterError(
                 f"{self.name} = {value:g}{unit} is outside its bounds [{lo:g}, {hi:g}]{unit} ({self.description})"
             )

@@ -20,9 +20,11 @@ def load_parameter_file(path: str | Path, base: ParameterSet) -> ParameterSet:
     """
     path = Path(path)
     try:
-        data = tomllib.loads(path.read_text())
+        data = tomllib.loads(path.read_text(encoding="utf-8-sig"))  # a byte-order mark is dropped
     except FileNotFoundError:
         raise ParameterError(f"{path}: no such parameter file") from None
+    except IsADirectoryError:
+        raise ParameterError(f"{path}: is a directory, not a parameter file") from None
     except (tomllib.TOMLDecodeError, UnicodeDecodeError) as err:
         raise ParameterError(f"{path}: not valid TOML ({err})") from None
     table = data
@@ -36,8 +38,9 @@ def load_parameter_file(path: str | Path, base: ParameterSet) -> ParameterSet:
     for key, value in table.items():
         if key not in base.specs:
             raise ParameterError(f"{path}: " + unknown_parameter_message(key, base.specs))
-        if isinstance(value, dict):
-            raise ParameterError(f"{path}: {key}: expected a quantity such as \"2.1 um/s\", got a table")
+        if isinstance(value, (dict, list)):  # a list would reach pint as "[2.1]"
+            kind = "a table" if isinstance(value, dict) else "a list"
+            raise ParameterError(f"{path}: {key}: expected a quantity such as \"2.1 um/s\", got {kind}")
     return base.with_quantities(table, origin=str(path))
 
 

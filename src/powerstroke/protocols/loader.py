@@ -86,6 +86,9 @@ class _Reader:
             tail = "a quantity convertible to "
             if message.endswith(tail):  # units.py names no unit for a dimensionless quantity
                 message = message[:-len(tail)] + "a number (dimensionless)"
+            if " as a quantity; write it like " in message:  # units.py's example is a velocity, whatever the key
+                words = f' or "{spec.none_word}"' if spec.none_word else ""
+                message = f"{label}: cannot read {raw!r}; expected {spec.expected}{words}"
             raise InputError(f"{self.origin}: {message}") from None
 
     def no_unknown(self, table: dict, allowed: set[str], where: str):
@@ -164,6 +167,8 @@ def _step(r: _Reader, table, where: str, base_dir: Path | None, half_sarcomere_n
     if not isinstance(table, dict):
         r.fail(where, "must be a table")
     kind = table.get("kind")
+    if kind is None:
+        r.fail(f"{where}.kind", f"required: one of {', '.join(STEP_KINDS)}")
     if not isinstance(kind, str) or kind not in STEP_KINDS:
         r.fail(f"{where}.kind", f"{kind!r} is not a step kind; allowed: {', '.join(STEP_KINDS)}")
     cls = STEP_KINDS[kind]
