@@ -11,7 +11,6 @@ The cases are data: tests/corpus/cli.toml (every sub-command's options), protoco
 params.toml (``--params`` files). Each file's header says what its keys mean.
 """
 
-import os
 import tomllib
 from pathlib import Path
 
