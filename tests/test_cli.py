@@ -38,11 +38,11 @@ def test_table_is_printed_without_files(capsys):
     "argv, fragment",
     [
         (["steady", "--velocity", "-9"], "zero-tension speed"),
-        (["steady", "--pca", "abc"], "invalid float value"),
+        (["steady", "--pca", "abc"], "argument --pca: expected a number, got 'abc'"),
         (["steady", "--set", "Vm=2 um/s"], "unknown parameter 'Vm'"),
         (["steady", "--set", "V_m=2"], "a unit is required"),
         (["steady", "--set", "V_m=2 N"], "wrong dimension"),
-        (["steady", "--atp", "-1"], "[ATP] = -1 mM"),
+        (["steady", "--atp", "-1"], "argument --atp: -1 is outside the allowed range [0, 100] mM"),
         (["steady", "--params", "/no/such.toml"], "no such parameter file"),
         (["steady", "--plot", "x.txt"], "must end in .png"),
         (["steady", "--velocity", "1 N"], "wrong dimension"),
@@ -149,7 +149,7 @@ def test_the_reported_nan_recovery_is_one_line(capsys):
 def test_velocity_with_a_unit_and_its_errors_have_one_prefix(capsys):
     assert main(["steady", "--velocity", "1 N"]) == 2
     assert capsys.readouterr().err == ("powerstroke: error: argument --velocity: '1 N' has the wrong dimension; "
-                                       "expected a quantity convertible to nm/ms\n")
+                                       "expected a quantity convertible to um/s\n")
     assert main(["steady", "--velocity", "nan um/s"]) == 2
     assert capsys.readouterr().err == "powerstroke: error: argument --velocity: expected a finite number in um/s, got 'nan um/s'\n"
 
@@ -244,7 +244,7 @@ def test_a_bare_unit_is_not_read_as_one(capsys):
     captured = capsys.readouterr()
     assert captured.out == ""
     assert captured.err == ("powerstroke: error: argument --velocity: 'um/s' has no number; write the value and "
-                            "its unit, like \"2.1 nm/ms\"\n")
+                            "its unit, like \"2.1 um/s\"\n")
     assert main(["params", "--set", "V_m=um/s"]) == 2
     assert capsys.readouterr().err.splitlines() == [
         "powerstroke: error: --set: V_m: 'um/s' has no number; write the value and its unit, like \"2.1 nm/ms\""]
@@ -302,3 +302,31 @@ def test_a_stretch_where_no_bridge_stays_attached_says_so(capsys):
     assert main(["steady", "--velocity", "4.0"]) == 0
     assert capsys.readouterr().err.splitlines()[-1] == ("note: above 3.608 um/s (1.72 V_m) F of Eq. 4.45 is zero: no "
                                                         "bridge stays attached and the tension is 0")
+
+
+def test_cli_condition_ranges_are_the_steady_models():
+    """The options refuse out-of-range conditions themselves (naming the option), with the same ranges."""
+    from powerstroke import cli
+    from powerstroke.model import steady
+
+    assert (cli.PCA_RANGE, cli.ATP_RANGE_MM, cli.SARCOMERE_RANGE_UM) == (
+        steady.PCA_RANGE, steady.ATP_RANGE_MM, steady.SARCOMERE_RANGE_UM)
+
+
+@pytest.mark.parametrize("argv, fragment", [
+    (["steady", "--pca", "15"], "argument --pca: 15 is outside the allowed range [0, 14]"),
+    (["steady", "--atp", "5 s"], "argument --atp: '5 s' has the wrong dimension"),
+    (["steps", "--amplitude", "25"], "--amplitude 25 with --duration 0.2: amplitude 25 nm"),
+])
+def test_condition_options_are_named_in_their_errors(argv, fragment, capsys):
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and fragment in err, err
+
+
+def test_condition_options_take_a_unit_as_velocity_does(capsys):
+    """A bare number is in the option's documented unit; a quantity with a unit is converted (issue 14)."""
+    assert main(["steps", "--amplitude", "-2 nm", "--duration", "200 us"]) == 0
+    bare = capsys.readouterr().out
+    assert main(["steps", "--amplitude", "-2", "--duration", "0.2"]) == 0
+    assert capsys.readouterr().out == bare

@@ -46,24 +46,32 @@ def _finite(value: float, text: str, unit: str) -> float:
     return value
 
 
-def _number(unit: str = ""):
-    """An argparse type: a finite float (a bare number in ``unit``, the option's documented unit)."""
+def _quantity(unit: str = "", bounds: tuple[float, float] | None = None):
+    """An argparse type for an option with a unit: a bare number is in ``unit`` (the option's documented
+    unit), and a quantity with a unit ("5 mM", "2 um/s", "200 us") is converted to it. Finite, and within
+    ``bounds`` when given. argparse names the option in every message ("argument --atp: ...")."""
     def parse(text: str) -> float:
-        return _finite(float(text), text, unit)  # argparse turns a ValueError into "invalid float value"
+        try:
+            value = float(text)
+        except ValueError:
+            if not unit:
+                raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+            try:
+                value = to_internal(text, unit, "")
+            except PowerstrokeError as err:
+                raise argparse.ArgumentTypeError(str(err).removeprefix(": ")) from None
+        value = _finite(value, text, unit)
+        if bounds is not None and not bounds[0] <= value <= bounds[1]:
+            raise argparse.ArgumentTypeError(
+                f"{text} is outside the allowed range [{bounds[0]:g}, {bounds[1]:g}]{' ' + unit if unit else ''}")
+        return value
 
-    parse.__name__ = "float"
+    parse.__name__ = "quantity"
     return parse
 
 
-def _velocity(text: str) -> float:
-    try:
-        value = float(text)  # a bare number is in um/s (== nm/ms)
-    except ValueError:
-        try:
-            value = to_internal(text, "nm/ms", "--velocity")  # "2.1 um/s" and the like
-        except PowerstrokeError as err:  # argparse prefixes "argument --velocity: " itself
-            raise argparse.ArgumentTypeError(str(err).removeprefix("--velocity: ")) from None
-    return _finite(value, text, "um/s")
+_velocity = _quantity("um/s")  # per half-sarcomere; the internal nm/ms is the same number
+PCA_RANGE, ATP_RANGE_MM, SARCOMERE_RANGE_UM = (0.0, 14.0), (0.0, 100.0), (0.5, 5.0)  #: as model.steady's (tested)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -74,9 +82,11 @@ def build_parser() -> argparse.ArgumentParser:
     steady.add_argument("--velocity", nargs="+", type=_velocity, metavar="V",
                         help="sliding velocities in um/s per half-sarcomere, positive for stretch "
                         "(default: 39 values from -1.05 V_m to V_m, dense near slow stretch)")
-    steady.add_argument("--pca", type=_number(), default=4.5, help="pCa (default 4.5, saturating)")
-    steady.add_argument("--atp", type=_number("mM"), default=None, metavar="MM", help="[ATP] in mM (default: atp_ref, 5 mM)")
-    steady.add_argument("--sarcomere-length", type=_number("um"), default=2.1, metavar="UM", help="sarcomere length in um (default 2.1)")
+    steady.add_argument("--pca", type=_quantity("", PCA_RANGE), default=4.5, help="pCa (default 4.5, saturating)")
+    steady.add_argument("--atp", type=_quantity("mM", ATP_RANGE_MM), default=None, metavar="MM",
+                        help="[ATP] in mM, or with a unit (default: atp_ref, 5 mM)")
+    steady.add_argument("--sarcomere-length", type=_quantity("um", SARCOMERE_RANGE_UM), default=2.1, metavar="UM",
+                        help="sarcomere length in um, or with a unit (default 2.1)")
     steady.add_argument("--csv", type=Path, metavar="FILE", help="write the table to FILE")
     steady.add_argument("--plot", type=Path, metavar="FILE.png", help="write the force-velocity figure")
     steady.add_argument("--out", type=Path, metavar="DIR", help="write steady_state.csv and force_velocity.png into DIR")
@@ -86,17 +96,17 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("protocol", type=Path, metavar="PROTOCOL.toml")
     run.add_argument("--out", type=Path, required=True, metavar="DIR",
                      help="folder for timeseries.csv/.parquet, summary.json and tension_length.png")
-    run.add_argument("--sample-ms", type=_number("ms"), default=None, metavar="MS",
+    run.add_argument("--sample-ms", type=_quantity("ms"), default=None, metavar="MS",
                      help="keep at most one sample per MS ms outside length steps, and every event and step "
                      "boundary (default: every sample); a run of more than 5e6 samples needs it")
     add_parameter_options(run)
 
     steps = sub.add_parser("steps", help="Ford-Huxley-Simmons ladder of length steps from an isometric tetanus")
-    steps.add_argument("--amplitude", nargs="+", type=_number("nm"), required=True, metavar="NM",
+    steps.add_argument("--amplitude", nargs="+", type=_quantity("nm"), required=True, metavar="NM",
                        help="step amplitudes in nm per half-sarcomere (negative = release)")
-    steps.add_argument("--duration", type=_number("ms"), default=0.2, metavar="MS", help="duration of each step (default 0.2 ms)")
-    steps.add_argument("--recovery", type=_number("ms"), default=40.0, metavar="MS", help="isometric hold after it (default 40 ms)")
-    steps.add_argument("--temperature", type=_number("degC"), default=None, metavar="C", help="temperature in degC (default 1)")
+    steps.add_argument("--duration", type=_quantity("ms"), default=0.2, metavar="MS", help="duration of each step (default 0.2 ms)")
+    steps.add_argument("--recovery", type=_quantity("ms"), default=40.0, metavar="MS", help="isometric hold after it (default 40 ms)")
+    steps.add_argument("--temperature", type=_quantity("degC"), default=None, metavar="C", help="temperature in degC (default 1)")
     steps.add_argument("--csv", type=Path, metavar="FILE", help="write the table to FILE")
     add_parameter_options(steps)
 
@@ -209,7 +219,12 @@ def _run_steps(args) -> int:
     from .analysis.table import format_table, write_csv
     from .experiments import step_ladder
     from .output import Outputs, check_file_target
+    from .protocols.limits import length_step_problem
 
+    for amplitude in args.amplitude:  # named as the options, before anything runs
+        problem = length_step_problem(amplitude, args.duration)
+        if problem:
+            raise InputError(f"--amplitude {amplitude:g} with --duration {args.duration:g}: {problem}")
     p = parameters_from_args(args)
     if args.csv is not None:
         check_file_target(args.csv, "--csv")

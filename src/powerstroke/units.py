@@ -62,7 +62,7 @@ def to_internal(text: str | float | int, unit: str, name: str) -> float:
     try:
         quantity = _parse(ureg, str(text).strip())
     except Exception:
-        raise ParameterError(f"{name}: cannot read {text!r} as a quantity; write it like \"2.1 um/s\"") from None
+        raise ParameterError(f"{name}: cannot read {text!r} as a quantity; write it like \"2.1 {unit or '1'}\"") from None
     if not _STARTS_WITH_NUMBER.match(str(text)):
         raise ParameterError(f"{name}: {text!r} has no number; write the value and its unit, like \"2.1 {unit or '1'}\"")
     if not isinstance(quantity, pint.Quantity):  # pint returns a plain number for "3"

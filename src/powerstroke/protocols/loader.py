@@ -86,7 +86,7 @@ class _Reader:
             tail = "a quantity convertible to "
             if message.endswith(tail):  # units.py names no unit for a dimensionless quantity
                 message = message[:-len(tail)] + "a number (dimensionless)"
-            if " as a quantity; write it like " in message:  # units.py's example is a velocity, whatever the key
+            if " as a quantity; write it like " in message:  # the schema knows the key's own expected form
                 words = f' or "{spec.none_word}"' if spec.none_word else ""
                 message = f"{label}: cannot read {raw!r}; expected {spec.expected}{words}"
             raise InputError(f"{self.origin}: {message}") from None
