@@ -9,8 +9,9 @@ import pytest
 from powerstroke.cli import main
 from powerstroke.errors import InputError
 from powerstroke.protocols.schema import Activate, Hold, LengthStep, Protocol
-from powerstroke.simulation import run as run_module
-from powerstroke.simulation.run import MAX_SAMPLES, estimate_run, simulate
+from powerstroke.simulation import budget as budget_module
+from powerstroke.simulation.budget import MAX_SAMPLES, estimate_run
+from powerstroke.simulation.run import simulate
 
 
 def _hold_file(tmp_path, duration):
@@ -57,7 +58,7 @@ def test_the_estimate_follows_the_protocol_segments():
 
 def test_a_long_run_prints_its_estimate_in_one_line(tmp_path, capsys, monkeypatch):
     """Above 1e6 samples or 50 MB; the threshold is lowered here so that the run stays short."""
-    monkeypatch.setattr(run_module, "LARGE_SAMPLES", 1e3)
+    monkeypatch.setattr(budget_module, "LARGE_SAMPLES", 1e3)
     protocol = _hold_file(tmp_path, "2000 ms")
     assert main(["run", str(protocol), "--out", str(tmp_path / "out")]) == 0
     notes = [line for line in capsys.readouterr().err.splitlines() if line.startswith("note: ")]

@@ -185,7 +185,7 @@ def _run_protocol(args) -> int:
     from .protocols import load_protocol
     from .simulation import simulate
 
-    from .simulation.run import estimate_run, refuse_too_large
+    from .simulation.budget import estimate_run, refuse_too_large
 
     protocol = load_protocol(args.protocol)  # validated before anything is written
     p = parameters_from_args(args)

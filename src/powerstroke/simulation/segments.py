@@ -10,6 +10,8 @@ from ..protocols.profiles import quintic_velocity
 from ..protocols.schema import Activate, Hold, LengthStep, LengthTrace, LoadClamp, Protocol, Ramp
 
 G_ACCEL_NM_PER_MS2 = 9.81e3  #: gravity, 9.81 m/s^2 = 9810 nm/ms^2
+#: samples on a fixed grid over a length step's ramp (compiled.GRID_DT); T1 within 3e-4 T0 of 1000 samples
+STEP_SAMPLES = 50
 
 
 @dataclass(frozen=True)
