@@ -16,6 +16,7 @@ import pytest
 
 from powerstroke import NumericalError
 from powerstroke.protocols import protocol_from_dict
+from powerstroke.protocols.schema import LoadClamp, Protocol
 from powerstroke.simulation import compiled, run, simulate
 
 from helpers import tension_gap as shared_tension_gap
@@ -155,3 +156,16 @@ def test_a_new_process_only_loads_cached_machine_code():
     for _ in range(2):  # the first run fills the cache if it is empty
         out = subprocess.run([sys.executable, "-c", START_UP], env=env, capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "0"
+
+
+def test_a_stiff_clamp_with_x_bar_resting_on_a_kink_takes_rosenbrock_steps():
+    """Found by the 10,000-protocol fuzz: no bridges (no overlap at 5 um), a heavy viscous clamp on a tiny
+    muscle, x_bar resting on the kink at x_bar_0. Rosenbrock was barred within 1e-6 nm of a kink, so the
+    stiff v_a took 1.6e6 explicit steps and the run stalled; now the Jacobian is taken on x_bar's own side
+    of the kink and only a step that crosses it is refused. Nothing moves here, so a few dozen steps do."""
+    protocol = Protocol(steps=(LoadClamp(load=0.0, ramp=0.0, duration=32.0, mass=0.25, viscosity=5.0,
+                                         half_sarcomeres=0.43865),),
+                        pca=0.0, atp_mM=0.0, sarcomere_length_um=5.0, temperature_C=0.0, tension_floor=1e-9)
+    r = simulate(protocol)
+    assert r.stats["steps"] < 1000 and r.stats["stiff_steps"] > 0
+    assert np.all(r.N_s < 1e-20)  # no overlap at 5 um (none beyond 3.65 um, Gordon et al.): rounding only

@@ -134,7 +134,6 @@ NONSTIFF_RETURN = 10  #: Rosenbrock steps at which DP would be cheaper before sw
 DP_RETURN = 1.5  #: ... that is, h |lambda| below this: a Rodas5P step costs about 2 DP steps
 FD_REL = 1.5e-8  #: relative finite-difference increment of the Jacobian (about sqrt(eps))
 PI_BETA = 0.04  #: the integral part of the step-size controller
-KINK_BAND = 1e-6  #: [nm] no Rosenbrock step within this of a kink (the Jacobian increment is ~1e-7 nm)
 FD_TIME = 6e-6  #: central-difference increment of the time derivative, relative (about eps^(1/3))
 
 
@@ -253,15 +252,34 @@ def _time_dependent(t, spec, t_stop):
 
 
 @njit
-def _kink_between(x_a, x_b, c, pinned):
-    """Is a kink of the steady curve within KINK_BAND of [x_a, x_b]? At x_bar_0, at the x_bar of
-    A66 and at the highest steady x_bar, theta' (hence D and dx_bar/dt) jumps; at 0, v* stops."""
-    lo = min(x_a, x_b) - KINK_BAND
-    hi = max(x_a, x_b) + KINK_BAND
+def _kinks(c, pinned):
+    """The x_bar [nm] of the steady curve's kinks: x_bar_0, the x_bar of A66 and the highest steady x_bar,
+    where theta' (hence D and dx_bar/dt) jumps, and 0, where v* stops (NaN, no kink, while x_bar is pinned)."""
     a = c.x_scale
-    if lo <= c.x_0 * a <= hi or lo <= c.x_a66 * a <= hi or lo <= c.x_peak * a <= hi:
-        return True
-    return not pinned and lo <= 0.0 <= hi
+    return c.x_0 * a, c.x_a66 * a, c.x_peak * a, math.nan if pinned else 0.0
+
+
+@njit
+def _kink_side(x, x_dot, step, c, pinned):
+    """+1 or -1: the side of x_bar on which to take the Jacobian's difference in x_bar, so that it does not
+    straddle a kink of the steady curve: away from a kink just above, or, within one step of a kink, the
+    side x_bar is moving to (theta', hence D and dx_bar/dt, differs on each side)."""
+    for k in _kinks(c, pinned):
+        if abs(x - k) <= step:
+            return -1.0 if x_dot < 0.0 else 1.0
+        if x < k <= x + step:
+            return -1.0
+    return 1.0
+
+
+@njit
+def _crosses_kink(x_a, x_b, c, pinned):
+    """Does x_bar pass a kink of the steady curve strictly between x_a and x_b? (A step that starts or
+    ends on a kink does not cross it.)"""
+    for k in _kinks(c, pinned):
+        if (x_a - k) * (x_b - k) < 0.0:
+            return True
+    return False
 
 
 @njit
@@ -356,7 +374,10 @@ def _jacobian(t, y, f0, spec, c, slack, pinned, t_stop, J, ft, tmp, fj, aux):
                 J[i, j] = 0.0
             continue
         _copy(y, tmp)
-        tmp[j] = y[j] + FD_REL * max(abs(y[j]), 1.0)
+        step = FD_REL * max(abs(y[j]), 1.0)
+        if j == 1:
+            step *= _kink_side(y[1], f0[1], step, c, pinned)
+        tmp[j] = y[j] + step
         d = tmp[j] - y[j]  # the increment actually represented
         _rhs(t, tmp, spec, c, slack, pinned, fj, aux)
         n += 1
@@ -612,7 +633,7 @@ def integrate(spec, y0, c, rtol, atol, sample_dt, slack0, pinned0, max_steps, me
         steps += 1
         # Rosenbrock in stiff stretches, except across the steady curve's kinks (f jumps there, so
         # the finite-difference Jacobian is meaningless): those steps are DP steps.
-        ros = stiff and not _kink_between(y[1], y[1], c, pinned)
+        ros = stiff
         if ros:
             if not jac_fresh:
                 nfev += _jacobian(t, y, K[0], spec, c, slack, pinned, t_stop, J, ft, tmp, fs, aux)
@@ -620,7 +641,7 @@ def integrate(spec, y0, c, rtol, atol, sample_dt, slack0, pinned0, max_steps, me
             cl, nf, ok = _ros_step(t, y, h, spec, c, slack, pinned, J, ft, K[0], U, y_new, tmp, fs, aux, M, piv, rhs3,
                                    rhs5)
             nfev += nf
-            if ok and _kink_between(y[1], y_new[1], c, pinned):
+            if ok and _crosses_kink(y[1], y_new[1], c, pinned):
                 ros = False
             else:
                 err = _norm(y, y_new, U[_RSTAGES - 1], rtol, atol) if ok else np.inf
