@@ -10,7 +10,8 @@ for the same system as ``system.rhs`` (state N_s, x_bar, slack, v_a, length).
   0.01 ms), massless load clamps (the same, through the viscosity) and light apparatus masses
   (v_a slaved to the load within m / (A46/T0 + viscosity)). No Rosenbrock step is taken across
   a kink of the steady curve (at x_bar_0, A66's x_bar and the highest steady x_bar, where
-  theta' and so dx_bar/dt jump): the finite-difference Jacobian means nothing there.
+  theta' and so dx_bar/dt jump): such a step is redone with DP. The finite-difference Jacobian
+  is taken on x_bar's own side of a kink, so a state resting on one still gets Rosenbrock steps.
 * **Samples.** Steps are as long as the tolerances allow; between step ends the solution is
   sampled on the method's dense output (DP's quartic, Rodas5P's own) at least every
   ``sample_dt`` (the segment's ``max_step``), and the events are checked at every sample. So
