@@ -16,7 +16,7 @@ import pytest
 
 from powerstroke import NumericalError
 from powerstroke.protocols import protocol_from_dict
-from powerstroke.protocols.schema import LoadClamp, Protocol
+from powerstroke.protocols.schema import LoadClamp, Protocol, Ramp
 from powerstroke.simulation import compiled, run, simulate
 
 from helpers import tension_gap as shared_tension_gap
@@ -169,3 +169,17 @@ def test_a_stiff_clamp_with_x_bar_resting_on_a_kink_takes_rosenbrock_steps():
     r = simulate(protocol)
     assert r.stats["steps"] < 1000 and r.stats["stiff_steps"] > 0
     assert np.all(r.N_s < 1e-20)  # no overlap at 5 um (none beyond 3.65 um, Gordon et al.): rounding only
+
+
+def test_a_solver_stalled_beyond_the_pole_says_the_model_left_its_domain():
+    """Found by the 10,000-protocol fuzz: a massless clamp on a fibre with no overlap (1 um) creeps x_bar past
+    Eq. 5.10's pole, where D passes through infinity and the steps shrink without end. That is the model
+    outside its domain (an OutsideModelError, one line), not a solver failure to report."""
+    from powerstroke.errors import OutsideModelError
+
+    protocol = Protocol(steps=(Ramp(-1.0, 1.0), LoadClamp(load=1.0, ramp=3.0, duration=3.0, mass=0.0, viscosity=21.0,
+                                                          half_sarcomeres=2.193266316856917)),
+                        pca=0.0, atp_mM=0.0, sarcomere_length_um=1.0, temperature_C=0.0, tension_floor=0.25)
+    with pytest.raises(OutsideModelError) as err:
+        simulate(protocol)
+    assert "\n" not in str(err.value) and "Eq. 5.10" in str(err.value)

@@ -6,9 +6,10 @@ of protocols/limits.py (imported, never copied), and builds the protocol from Py
 validation runs on it). Durations, which have no upper bound in the schema, are kept short (a few
 to a few hundred ms) so that 10,000 protocols run in minutes; they do not change what is checked.
 
-Accepted refusals (docs/thesis-decoding.md sections 8 and 14): a NumericalError saying that a load
-"exceeds what it can hold" (a load clamp pulling the fibre past its yield; there is no passive
-element), and powerstroke.errors.OutsideModelError (x_bar at rest beyond Eq. 5.10's pole).
+Accepted refusals (docs/thesis-decoding.md sections 8 and 14, "Which load clamps the model can
+follow"): a NumericalError saying that a load "exceeds what it can hold" or that the fibre
+"overshoots into a stretch past yield" (a load clamp pulling the fibre past its yield; there is no
+passive element), and powerstroke.errors.OutsideModelError (x_bar held beyond Eq. 5.10's pole).
 
 Physical tension bound, derived from the model's constants, not from its outputs: the tension is
 k N_s x_bar + A46 v_a (Eq. 3.3 and Sec. 4.5.2). N_s <= Z (every site attached); a fibre at rest
@@ -131,7 +132,9 @@ def check_protocol(protocol: Protocol) -> None:
         TALLY["OutsideModelError"] += 1
         return
     except NumericalError as err:
-        assert "exceeds what it can hold" in str(err) and "\n" not in str(err), str(err)
+        message = str(err)  # the two runaways of a load clamp (run._runaway), each in one line
+        assert ("exceeds what it can hold" in message or "overshoots into a stretch past yield" in message) \
+            and "\n" not in message, message
         TALLY["overload"] += 1
         return
     for name in ("tension", "N_s", "x_bar", "velocity", "F", "G", "length"):

@@ -182,6 +182,7 @@ def _integrate_compiled(seg, y, slack, c, floor, tolerances, counter, stats, chu
         if status == cc.CHATTER:
             raise NumericalError(f"{seg.label}: the fibre switches between slack and taut without end")
         what = f"needs more than {MAX_STEPS} steps" if status == cc.TOO_MANY_STEPS else "is not advancing"
+        _refuse_stalled_beyond_pole(seg, t_info, y, c)
         raise NumericalError(f"{seg.label}: the compiled integrator {what} near t = {t_info:.6g} ms; "
                              f"please report the protocol")
     stats["nfev"] += int(info[cc.I_NFEV])
@@ -215,6 +216,7 @@ def _integrate_segment(seg, y, slack, c, floor, tolerances, counter, stats, chun
                         events=[_pin_event(mode, c), second], rtol=rtol, atol=atol, max_step=seg.max_step)
         stats["nfev"] += sol.nfev
         if sol.status < 0:
+            _refuse_stalled_beyond_pole(seg, sol.t[-1], sol.y[:, -1], c)
             raise NumericalError(f"{seg.label}: the solver failed at t = {sol.t[-1]:.6g} ms ({sol.message})")
         chunks.append(_outputs(sol.t, sol.y, mode, c, protocol))
         t, y = sol.t[-1], sol.y[:, -1].copy()
@@ -248,6 +250,16 @@ def _slack_at_once(seg, t, y, slack, c, floor, stats) -> bool:
 
 
 TRAP_MS = 1.0  #: [ms] x_bar held beyond Eq. 5.10's pole this long is trapped (it passes through in ~0.01 ms)
+
+
+def _refuse_stalled_beyond_pole(seg: Segment, t: float, y, c: Constants) -> None:
+    """A solver that stalls with x_bar beyond Eq. 5.10's pole stalls because of it (D passes through
+    infinity there): that is the model leaving its domain, said as such, not a solver failure to report."""
+    if y[X_BAR] >= eq_5_10_pole(c):
+        raise OutsideModelError(
+            f"{seg.label}: at t = {t:.6g} ms x_bar is beyond {eq_5_10_pole(c):.4g} nm, past the highest steady "
+            f"extension ({c.x_peak * c.x_scale:.4g} nm), where Eq. 5.10 is singular and the solver cannot go on; "
+            f"the model does not describe this stretch (make it slower or smaller, or the load lighter)")
 
 
 def _refuse_trapped_beyond_pole(data, segments, c: Constants) -> None:
