@@ -16,7 +16,7 @@ import pytest
 
 from powerstroke import NumericalError
 from powerstroke.protocols import protocol_from_dict
-from powerstroke.protocols.schema import LoadClamp, Protocol, Ramp
+from powerstroke.protocols.schema import Hold, LoadClamp, Protocol, Ramp
 from powerstroke.simulation import compiled, run, simulate
 
 from helpers import tension_gap as shared_tension_gap
@@ -183,3 +183,14 @@ def test_a_solver_stalled_beyond_the_pole_says_the_model_left_its_domain():
     with pytest.raises(OutsideModelError) as err:
         simulate(protocol)
     assert "\n" not in str(err.value) and "Eq. 5.10" in str(err.value)
+
+
+def test_a_load_ramp_shorter_than_the_time_resolution_is_a_step():
+    """Found by the fuzz: a ramp of 5.6e-277 ms after 468 ms of protocol left the engine 'not advancing'
+    (t + ramp == t). It is the step it amounts to: the same run as ramp = 0."""
+    def clamp(ramp):
+        steps = (Hold(10.0), LoadClamp(load=0.5, ramp=ramp, duration=5.0, mass=None, viscosity=0.0,
+                                       half_sarcomeres=1e4))
+        return simulate(Protocol(steps=steps))
+    tiny, step = clamp(5.6e-277), clamp(0.0)
+    assert np.array_equal(tiny.tension, step.tension)

@@ -12,6 +12,7 @@ from ..protocols.schema import Activate, Hold, LengthStep, LengthTrace, LoadClam
 G_ACCEL_NM_PER_MS2 = 9.81e3  #: gravity, 9.81 m/s^2 = 9810 nm/ms^2
 #: samples on a fixed grid over a length step's ramp (compiled.GRID_DT); T1 within 3e-4 T0 of 1000 samples
 STEP_SAMPLES = 50
+MIN_RAMP_MS = 1e-9  #: [ms per ms of protocol time] shorter load ramps are steps (the engine's time resolution)
 
 
 @dataclass(frozen=True)
@@ -84,7 +85,9 @@ def build_segments(protocol: Protocol, V_m: float) -> list[Segment]:
             # The load end moves n_hs times faster than one half-sarcomere: m n_hs dv_a/dt = L - T,
             # and a mass whose weight is mass_T0 T0 has m / T0 = mass_T0 / g.
             mass = mass_T0 * step.half_sarcomeres / G_ACCEL_NM_PER_MS2
-            load = (max(step.load, protocol.tension_floor), step.ramp)
+            # a ramp shorter than the integrator can resolve at this time is a step (t + ramp == t in floats)
+            ramp = step.ramp if step.ramp > MIN_RAMP_MS * max(1.0, t) else 0.0
+            load = (max(step.load, protocol.tension_floor), ramp)
             segments.append(Segment(t, t + step.duration, label, i, load=(float("nan"), *load),
                                     mass=mass, viscosity=step.viscosity / V_m, max_step=0.2))
             t += step.duration
