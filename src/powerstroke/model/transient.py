@@ -274,6 +274,14 @@ def tension(x, N, v_a, c):
     return c.k * N * x + c.A46 * v_a
 
 
+def steady_bridges(v_ref: float, c: Constants) -> float:
+    """N_s of the steady state (Eq. 4.4, N_s = Z F / (F + G), with Eqs. 4.43-4.46 at the conditions) at the
+    reference-model velocity v_ref [nm/ms]. Plain Python, for one-off calls (the isometric start of a run,
+    the capacity a refusal quotes); ``derivatives`` computes the same fraction inside its compiled body."""
+    F, G = python_function(reference_F_G)(v_ref, c)
+    return c.Z * F / (F + G) * c.n_scale if F + G > 0.0 else 0.0
+
+
 def eq_5_10_pole(c: Constants) -> float:
     """The x_bar [nm] at which Eq. 5.10 is singular: theta_dot = -A96_high makes A96 + theta_dot zero.
 

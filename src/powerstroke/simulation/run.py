@@ -10,7 +10,7 @@ import numpy as np
 from .._jit import python_function
 from ..errors import NumericalError, OutsideModelError
 from ..model.transient import (Constants, build_constants, derivatives, eq_5_10_pole, eq_5_10_pole_speed,
-                               reference_F_G, tension)
+                               steady_bridges, tension)
 from ..parameters import THESIS, ParameterSet
 from ..protocols.schema import Protocol
 from . import compiled as cc
@@ -63,9 +63,8 @@ class SimulationResult:
 
 def initial_state(c: Constants) -> np.ndarray:
     """Isometric steady state at these conditions."""
-    F, G = python_function(reference_F_G)(0.0, c)  # plain Python: nothing to compile for one call
     y = np.zeros(5)
-    y[N_S] = c.Z * F / (F + G) * c.n_scale
+    y[N_S] = steady_bridges(0.0, c)  # plain Python: nothing to compile for one call
     y[X_BAR] = c.x_0 * c.x_scale
     return y
 
@@ -302,12 +301,10 @@ def _runaway(seg: Segment, t: float, c: Constants, blocks=()) -> NumericalError:
     sample blocks (compiled.ROW_* rows) that hold this segment's samples up to ``t``."""
     from ..model.transient import x_ss  # only a refusal needs the steady curve (docs/thesis-decoding.md)
 
-    x_steady, rates = python_function(x_ss), python_function(reference_F_G)  # x_ss's callees compile once: 0.3 s
+    x_steady = python_function(x_ss)  # x_ss's callees compile once: 0.3 s
 
     def steady_tension(v_ref):  # [T0] on the steady curve at reference velocity v_ref (Eqs. 4.23, 4.43-4.46)
-        F, G = rates(v_ref, c)
-        n = F / (F + G) * c.n_scale if F + G > 0.0 else 0.0
-        return (c.k * c.Z * n * x_steady(v_ref, c) * c.x_scale + c.A46 * v_ref * c.sc1) / c.T0
+        return (c.k * steady_bridges(v_ref, c) * x_steady(v_ref, c) * c.x_scale + c.A46 * v_ref * c.sc1) / c.T0
 
     held = [steady_tension(v) for v in np.linspace(0.0, c.v_peak, 200)]
     iso, most, load, start = held[0], max(held), seg.load[1], seg.load[0]
