@@ -594,14 +594,14 @@ def _statistics(J, r, slopes, names, data_scale=1.0):
     se = np.sqrt(np.maximum(var_u, 0.0) * s2) * np.abs(slopes)
     column = np.linalg.norm(J, axis=0)
     zero = column <= ZERO_COLUMN * (data_scale or 1.0)
-    se[in_null | zero] = math.inf
+    unbounded = in_null | zero
+    se[unbounded] = math.inf
     with np.errstate(divide="ignore", invalid="ignore"):
-        too_wide = ~(in_null | zero) & (se > SE_LIMIT * np.abs(slopes))  # NaN (no dof) compares False
-    with np.errstate(divide="ignore", invalid="ignore"):
+        too_wide = ~unbounded & (se > SE_LIMIT * np.abs(slopes))  # NaN (no dof) compares False
         d = np.sqrt(var_u)
         corr = cov_unscaled / np.outer(d, d)
-    corr[in_null | zero, :] = np.nan
-    corr[:, in_null | zero] = np.nan
+    corr[unbounded, :] = np.nan
+    corr[:, unbounded] = np.nan
     np.fill_diagonal(corr, 1.0)
 
     reasons = []

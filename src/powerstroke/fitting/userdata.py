@@ -53,7 +53,6 @@ from ..units import registry
 
 MIN_POINTS = 3  #: fewest data rows a file may hold (a curve needs at least three points)
 MAX_TENSION_RATIO = 3.0  #: |tension| above this many T0 is a unit mistake (stretches reach about 2 T0)
-MAX_STEP_RATIO = MAX_TENSION_RATIO  #: T1, T2 above this many T0 are a unit mistake
 MAX_ENERGY_RATIO = 10.0  #: |energy rate| above this many E0 is a unit mistake (Hill 1964 peaks at 3.6 E0)
 
 #: abscissa columns: name -> (internal unit, pint dimensionality, example unit, sign)
@@ -188,11 +187,11 @@ def _check_steps(data: LengthStepData) -> None:
         if math.isnan(t1) and math.isnan(t2):
             raise InputError(f"{data.point(i)}: neither T1 nor T2 is given; each step needs at least one")
         for key, value in (("t1", t1), ("t2", t2)):
-            if not (math.isnan(value) or 0.0 <= value <= MAX_STEP_RATIO):
+            if not (math.isnan(value) or 0.0 <= value <= MAX_TENSION_RATIO):  # T1, T2 above it: a unit mistake
                 header = data.columns[key]
                 hint = "" if "%" in header else " (a percentage needs the unit [%])"
                 raise InputError(f"{data.point(i)}, column {header!r}: {value:g} times the isometric tension; "
-                                 f"allowed 0-{MAX_STEP_RATIO:g}{hint}")
+                                 f"allowed 0-{MAX_TENSION_RATIO:g}{hint}")
 
 
 def from_arrays(kind: str, x, y, y_mode: str, source: str = "in-memory data", comments=()) -> UserData:

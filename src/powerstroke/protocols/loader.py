@@ -83,9 +83,6 @@ class _Reader:
             return to_internal(raw, spec.unit, label)
         except ParameterError as err:
             message = str(err)
-            tail = "a quantity convertible to "
-            if message.endswith(tail):  # units.py names no unit for a dimensionless quantity
-                message = message[:-len(tail)] + "a number (dimensionless)"
             if " as a quantity; write it like " in message:  # the schema knows the key's own expected form
                 words = f' or "{spec.none_word}"' if spec.none_word else ""
                 message = f"{label}: cannot read {raw!r}; expected {spec.expected}{words}"

@@ -16,6 +16,7 @@ import html
 from pathlib import Path
 from string import Template
 
+from ..validation.check import KINDS
 from .checktable import STATUS
 
 
@@ -175,8 +176,7 @@ def write_report(path: Path, figures, rows: list[dict], meta: dict[str, str], ex
         by_figure.setdefault(row["figure"], []).append(row)
     reproduced = _counts([r for r in rows if r["kind"] != "identity"])
     identity = _counts([r for r in rows if r["kind"] == "identity"])
-    kind_rows = [_summary_row(kind, _counts([r for r in rows if r["kind"] == kind]))
-                 for kind in ("prediction", "data", "identity")]
+    kind_rows = [_summary_row(kind, _counts([r for r in rows if r["kind"] == kind])) for kind in KINDS]
     links = [(fill("<a href='#fig$n'>Fig. $n</a>", n=fig.number), fig.number) for fig in figures]
     links.append((Html("<a href='#other'>values without a figure</a>"), ""))
     figure_rows = [_summary_row(label, _counts(by_figure.get(key, []))) for label, key in links]

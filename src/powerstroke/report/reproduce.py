@@ -18,6 +18,7 @@ from ..figures.data import FigureData, draw, write_csv
 from ..output import Outputs
 from ..parameters import THESIS, ParameterSet
 from ..validation import ALL_CHECKS, CheckResult, run_checks
+from ..validation.check import KINDS
 from .checktable import check_rows, status, write_checks_csv
 from .html import fit_section, write_report
 
@@ -36,7 +37,7 @@ class Reproduction:
     written: tuple[Path, ...]
     seconds: float
 
-    def count(self, which: str, kinds=("prediction", "data", "identity")) -> int:
+    def count(self, which: str, kinds=KINDS) -> int:
         """Checks with status ``which`` among those of the given kinds (validation.check.KINDS)."""
         return sum(status(r) == which for r in self.results if r.check.kind in kinds)
 
