@@ -5,8 +5,7 @@
     >>> s.tension / ps.THESIS.T0                 # relative tension
 """
 
-from importlib import import_module
-
+from ._lazy import lazy_names
 from .errors import InputError, NumericalError, ParameterError, PowerstrokeError
 
 __version__ = "0.1.0"
@@ -27,13 +26,4 @@ __all__ = [
 ]
 
 
-def __getattr__(name: str):
-    if name not in _LAZY:
-        raise AttributeError(f"module 'powerstroke' has no attribute {name!r}")
-    value = getattr(import_module(_LAZY[name], __name__), name)
-    globals()[name] = value  # the next access is a plain lookup
-    return value
-
-
-def __dir__():
-    return sorted(set(globals()) | set(_LAZY))
+__getattr__, __dir__ = lazy_names(__name__, globals(), _LAZY)

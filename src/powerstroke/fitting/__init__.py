@@ -7,7 +7,7 @@
 - ``lengthening``: Delta-d from the Sec. 4.5.3 criteria (``identify_delta_d``).
 """
 
-from importlib import import_module
+from .._lazy import lazy_names
 
 # Imported on first use (PEP 562): scipy.optimize, pint and numba cost about a second, and building
 # the command line's parser (``powerstroke --help``) needs none of them.
@@ -25,13 +25,4 @@ __all__ = [
 ]
 
 
-def __getattr__(name: str):
-    if name not in _LAZY:
-        raise AttributeError(f"module 'powerstroke.fitting' has no attribute {name!r}")
-    value = getattr(import_module(_LAZY[name], __name__), name)
-    globals()[name] = value
-    return value
-
-
-def __dir__():
-    return sorted(set(globals()) | set(_LAZY))
+__getattr__, __dir__ = lazy_names(__name__, globals(), _LAZY)
