@@ -17,6 +17,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 from functools import lru_cache
+from typing import NamedTuple
 
 import numpy as np
 
@@ -26,11 +27,11 @@ from ..errors import InputError, NumericalError
 from ..parameters import THESIS, ParameterSet
 from ..units import from_quantity
 from .activation import condition_scales, overlap_bridges
-from .cycle import cycle_constants, steady_cycle
+from .cycle import CycleConstants, cycle_constants, steady_cycle
 from .isometric import isometric_constants
 from .mechanics import peak_torque, theta_ss, x_ss
 from .rates import reference_F_G, reference_rates
-from .transient import build_constants, reference_constants
+from .transient import Constants, build_constants, reference_constants
 
 # Plausible laboratory ranges, wide enough for any published protocol.
 PCA_RANGE = (0.0, 14.0)
@@ -82,6 +83,20 @@ class SteadyState(ReadOnlyArrays):
     params: ParameterSet = field(repr=False)
     conditions: Conditions = field(default_factory=Conditions)
 
+    @classmethod
+    def _from_rows(cls, v: np.ndarray, rows: np.ndarray, extrapolated: np.ndarray, setup: "_Setup",
+                   p: ParameterSet) -> "SteadyState":
+        """The result of steady_state from _steady_rows's block, without the dataclass's field-by-field
+        construction and freezing (a third of a one-velocity call): the block and ``v`` are locked here and
+        every array field is a view of one of them or new, so the fields are read-only as __post_init__
+        would leave them."""
+        lock(rows)
+        self = object.__new__(cls)
+        self.__dict__.update(zip(_ROWS, rows.reshape((len(_ROWS),) + v.shape)), velocity=lock(v), Z=setup.Z,
+                             extrapolated=lock(extrapolated.reshape(v.shape)), params=p,
+                             conditions=setup.conditions)
+        return self
+
 
 def steady_state(
     velocity_um_s,
@@ -104,38 +119,63 @@ def steady_state(
     velocity_um_s = from_quantity(velocity_um_s, "um/s", "velocity")
     atp_mM = from_quantity(atp_mM, "mM", "atp_mM")
     sarcomere_length_um = from_quantity(sarcomere_length_um, "um", "sarcomere_length_um")
-    cond = Conditions(pca=pca, atp_mM=p.atp_ref if atp_mM is None else atp_mM, sarcomere_length_um=sarcomere_length_um)
+    setup = _setup(p, pca, atp_mM, sarcomere_length_um)
     v = np.array(velocity_um_s, dtype=float, ndmin=1)  # um/s == nm/ms; a copy: the result's is read-only
-    _check_velocity(v, p)
-    scale, g_scale, Z = _condition_terms(p, cond)
-    iso = isometric_constants(p)
-    rows, too_many = _steady_rows(np.ascontiguousarray(v.reshape(-1)), reference_constants(p), cycle_constants(p),
-                                  scale, g_scale, Z, p.k, p.e, iso.c1, p.A01, p.V_m)
+    _check_velocity(v, p, setup.v_range)
+    rows, extrapolated, too_many, finite = _steady_rows(v.reshape(-1), *setup.compiled_arguments)
     if too_many:
         raise NumericalError(
             "these conditions ask for more strongly bound bridges than the overlap holds (N >= 1)"
         )
-    _check_finite(rows)
-    lock(rows)  # every field below is a view of it: read-only
-    r = dict(zip(_ROWS, rows.reshape((len(_ROWS),) + v.shape)))
-    extrapolated = r.pop("extrapolated") > 0.5
-    return SteadyState(velocity=v, Z=Z, tension_external=r["tension"] + p.A46 * v, extrapolated=extrapolated,
-                       params=p, conditions=cond, **r)
+    if not finite:
+        _name_non_finite(rows)
+    return SteadyState._from_rows(v, rows, extrapolated, setup, p)
+
+
+class _Setup(NamedTuple):
+    """What steady_state needs of a parameter set at some conditions, computed once (``_setup``)."""
+
+    conditions: Conditions
+    Z: float  #: bridges in the overlap, Eq. 4.9
+    v_range: tuple[float, float]  #: _velocity_range
+    compiled_arguments: tuple  #: _steady_rows's after the velocities
+
+
+def _setup(p: ParameterSet, pca, atp_mM, sarcomere_length_um) -> _Setup:
+    try:
+        return _setup_cached(p, pca, atp_mM, sarcomere_length_um)
+    except TypeError:  # an unhashable argument (a list): Conditions names what is wrong with it
+        return _setup_cached.__wrapped__(p, pca, atp_mM, sarcomere_length_um)
+
+
+@lru_cache(maxsize=256)
+def _setup_cached(p: ParameterSet, pca, atp_mM, sarcomere_length_um) -> _Setup:
+    cond = Conditions(pca=pca, atp_mM=p.atp_ref if atp_mM is None else atp_mM, sarcomere_length_um=sarcomere_length_um)
+    scale, g_scale = condition_scales(cond.pca, cond.atp_mM, p)
+    Z = float(overlap_bridges(cond.sarcomere_length_um * 1e3, p))
+    # the constants travel as plain tuples: numba reads a tuple of floats in a quarter of a NamedTuple's time
+    arguments = (tuple(reference_constants(p)), tuple(cycle_constants(p)), scale, g_scale, Z, p.k, p.e,
+                 isometric_constants(p).c1, p.A01, p.V_m, p.A46)
+    return _Setup(cond, Z, _velocity_range(p), arguments)
 
 
 #: the rows of _steady_rows, each a SteadyState field
 _ROWS = ("theta_dot", "A42", "x_bar", "N_s", "tension", "F", "G", "energy_rate", "energy_rate_fg", "N_s_cycle",
-         "F_cycle", "G_cycle", "T_am1", "T_am_s", "T_am", "N_am", "refractory", "extrapolated")
+         "F_cycle", "G_cycle", "T_am1", "T_am_s", "T_am", "N_am", "refractory", "tension_external")
 
 
 @njit_cached
-def _steady_rows(v, c, cc, scale, g_scale, Z, k, e, c1, A01, V_m):
+def _steady_rows(v, c, cc, scale, g_scale, Z, k, e, c1, A01, V_m, A46):
     """The steady state at each velocity of ``v`` [nm/ms], one compiled loop over the chapter-4 equations
     (mechanics.py: Eqs. 4.23, 4.25, 4.41-4.42; rates.py: Eqs. 4.43-4.46; cycle.py: Eqs. 4.27-4.34) at the
-    conditions' scales (module docstring): a (len(_ROWS), n) array, and whether any N reached 1.
-    c: the reference constants (transient.reference_constants), cc: the cycle's (cycle.cycle_constants)."""
+    conditions' scales (module docstring): a (len(_ROWS), n) array, whether each velocity extrapolates (above
+    V_m), whether any N reached 1, and whether every row is finite. c and cc: the reference constants
+    (transient.reference_constants) and the cycle's (cycle.cycle_constants) as plain tuples."""
+    c, cc = Constants(*c), CycleConstants(*cc)
     out = np.empty((18, v.size))
+    extrapolated = np.empty(v.size, dtype=np.bool_)
     too_many = False
+    finite = True
     for i in range(v.size):
         theta_dot, A42, x_bar = theta_ss(v[i], c), peak_torque(v[i], c), x_ss(v[i], c)
         F_ref, G_ref = reference_F_G(v[i], c, 0.0)  # a fitted polynomial can dip below zero where extrapolated
@@ -160,15 +200,11 @@ def _steady_rows(v, c, cc, scale, g_scale, Z, k, e, c1, A01, V_m):
         out[10, i] = G_cycle * N_s_cycle / free if free > 0.0 else 0.0
         out[11, i] = G_cycle
         out[12, i], out[13, i], out[14, i], out[15, i], out[16, i] = T_am1, T_am_s, T_am, N_am * bridges, refractory
-        out[17, i] = 1.0 if v[i] > V_m * (1 + 1e-9) else 0.0
-    return out, too_many
-
-
-@lru_cache(maxsize=256)
-def _condition_terms(p: ParameterSet, cond: Conditions) -> tuple[float, float, float]:
-    """(N2 N3 / N3_ref, g3 / g3_ref, Z) at the conditions (activation.condition_scales, Eq. 4.9)."""
-    scale, g_scale = condition_scales(cond.pca, cond.atp_mM, p)
-    return scale, g_scale, float(overlap_bridges(cond.sarcomere_length_um * 1e3, p))
+        out[17, i] = out[4, i] + A46 * v[i]
+        extrapolated[i] = v[i] > V_m * (1 + 1e-9)
+        for j in range(18):
+            finite = finite and math.isfinite(out[j, i])
+    return out, extrapolated, too_many, finite
 
 
 def max_stretch_speed(p: ParameterSet = THESIS) -> float:
@@ -181,11 +217,14 @@ def max_stretch_speed(p: ParameterSet = THESIS) -> float:
     return float(v[gone[0] - 1] if gone.size else v[-1])
 
 
-def _check_velocity(v, p: ParameterSet):
-    lowest, highest = (float(v.min()), float(v.max())) if v.size else (0.0, 0.0)
+def _check_velocity(v, p: ParameterSet, v_range: tuple[float, float]):
+    if v.size == 1:  # the common call, without numpy's reductions
+        lowest = highest = float(v.flat[0])
+    else:
+        lowest, highest = (float(v.min()), float(v.max())) if v.size else (0.0, 0.0)
     if not (math.isfinite(lowest) and math.isfinite(highest)):  # NaN propagates into min and max
         raise InputError("velocity must be finite")
-    v_min, v_max = _velocity_range(p)
+    v_min, v_max = v_range
     if lowest < v_min * (1 + 1e-12):
         raise InputError(
             f"velocity {lowest:g} um/s is faster shortening than the zero-tension speed "
@@ -222,9 +261,9 @@ def _check_range(name, value, bounds, unit):
 _FINITE = ("x_bar", "N_s", "tension", "F", "G", "energy_rate", "N_s_cycle", "T_am")  #: a steady state has them finite
 
 
-def _check_finite(rows: np.ndarray) -> None:
-    if np.isfinite(rows).all():  # the common case, in one call
-        return
+def _name_non_finite(rows: np.ndarray) -> None:
+    """Raise NumericalError naming the first of _FINITE that is not finite (another row may be: N_am's cycle
+    times are undefined where no bridge attaches)."""
     finite = np.isfinite(rows[[_ROWS.index(name) for name in _FINITE]])
     if not finite.all():
         name = _FINITE[int(np.flatnonzero(~finite.all(axis=1))[0])]
