@@ -11,6 +11,7 @@ runner's own time (simulate minus the engine).
 
 from __future__ import annotations
 
+import sys
 import time
 
 import numpy as np
@@ -23,7 +24,7 @@ REPEAT = 20
 
 
 def main():
-    protocol = Protocol(steps=(Hold(1.0), LengthStep(-4.0, 0.2, 50.0)))
+    protocol = Protocol(steps=(Hold(1.0), LengthStep(float(sys.argv[1]) if len(sys.argv) > 1 else -4.0, 0.2, 50.0)))
     eng = engine_for("thesis")
     calls = []
     original = eng.integrate

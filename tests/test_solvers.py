@@ -41,7 +41,7 @@ def solve(eng, problem, y0, t_end, tol, method, p=0.0, atol=None, sample_dt=None
     spec[sc.GRID_FINE], spec[sc.GRID_COARSE_DT] = fine, coarse
     B, y, _, info, _, _ = eng.integrate(spec, np.array(y0, dtype=float), np.zeros(1, dtype=np.int64),
                                         problems.Constants(problem, p), tol, tol if atol is None else atol,
-                                        t_end if sample_dt is None else sample_dt, MAX_STEPS, method)
+                                        t_end if sample_dt is None else sample_dt, MAX_STEPS, method, False)
     assert info[eng.I_STATUS] == eng.OK
     return B, y, info
 

@@ -97,6 +97,7 @@ class Constants(NamedTuple):
     x_scale: float  #: A42 scale a (temperature)
     k: float  #: elastic stiffness at this temperature [pN/nm]
     T0: float  #: reference isometric tension [pN]
+    gate_0: float  #: exp(A90 A91), Eq. 5.5's gate of G at v_a = 0 (isometric phases skip the exponential)
 
 
 # --- the steady curve of the reference model (its equations: model/mechanics.py, model/rates.py) ---
@@ -120,10 +121,10 @@ def steady_velocity(x, c):
         v = (th - c.A43) / c.A44
         return v, c.A44 / max(dx_ss(v, c), 1e-12)
     if x < c.x_a66:
-        lo, hi, x_lo, x_hi = 0.0, c.A66, c.x_0, c.x_a66
+        lo, hi = 0.0, c.A66
     else:
-        lo, hi, x_lo, x_hi = c.A66, c.v_peak, c.x_a66, c.x_peak
-    v = lo + (hi - lo) * (x - x_lo) / (x_hi - x_lo)  # secant start inside the smooth piece
+        lo, hi = c.A66, c.v_peak
+    v = _rational_start(x, lo, hi, c)
     for _ in range(60):
         f = x_ss(v, c) - x
         if abs(f) < 1e-12 or hi - lo < 1e-13:
@@ -138,13 +139,36 @@ def steady_velocity(x, c):
     return v, dtheta_ss(v, c) / max(dx_ss(v, c), 1e-12)
 
 
+@njit
+def _rational_start(x, lo, hi, c):
+    """A start for steady_velocity's Newton iteration on the stretch pieces (lo < v < hi): Eq. 4.23,
+    x = K (A63 v + 1)/(A64 v + 1) R(v) with R = sqrt(A41^2 - theta_dot^2)/A41 and K = A42_0/(l cos k_ref),
+    solved for v with R held at its value one guess back (from R = 1), twice. The rational factor A42 of
+    Eq. 4.41 is what makes x rise steeply at small stretch rates (x is within 1.2 nm of its peak at
+    0.04 v_peak), so a start linear in x needed 8-9 iterations there and this one 0-2. Inside [lo, hi]; the
+    linear start where the rational one has no solution (other parameter sets)."""
+    K = c.A42_0 / (c.l_cos * c.k_ref)
+    R = 1.0
+    v = lo
+    for _ in range(2):
+        den = x * c.A64 - K * c.A63 * R
+        v = (K * R - x) / den if den != 0.0 else math.nan
+        if not lo <= v <= hi:
+            x_lo, x_hi = (c.x_0, c.x_a66) if hi <= c.A66 else (c.x_a66, c.x_peak)
+            return lo + (hi - lo) * (x - x_lo) / (x_hi - x_lo)
+        th = theta_ss(v, c)
+        R = math.sqrt(max(c.A41 * c.A41 - th * th, 0.0)) / c.A41
+    return v
+
+
 # --- phi, Eqs. 5.9-5.10 ---------------------------------------------------------------
 
 @njit
 def _phi_shortening(x, th, v_a, c):
     """Eq. 5.9: A83 theta_dot (1 - e^{-A87 v^2}) / x + A84 v + A85 e^{-A86 x theta_dot}."""
     xs = max(x, 1e-3)
-    rapid = c.A83 * th * (1.0 - math.exp(-c.A87 * v_a * v_a)) / xs
+    # (isometric phases, v_a = 0, skip the exponential: it is 1 there and the term 0, exactly)
+    rapid = c.A83 * th * (1.0 - math.exp(-c.A87 * v_a * v_a)) / xs if v_a != 0.0 else 0.0
     negative = c.A85 * math.exp(min(-c.A86 * x * th * 1e3, 200.0))  # theta_dot in rad/s here
     return rapid + c.A84 * v_a + negative
 
@@ -152,7 +176,7 @@ def _phi_shortening(x, th, v_a, c):
 @njit
 def _phi_lengthening(x, th, v_a, A95, A96, c):
     """Eq. 5.10: A92 (th0 - th) x (1 - g) + A94 v - A95 g (th0 - th)/(A96 + th), g = e^{-A93 v^2}."""
-    gate = math.exp(-min(c.A93 * v_a * v_a, 700.0))
+    gate = math.exp(-min(c.A93 * v_a * v_a, 700.0)) if v_a != 0.0 else 1.0  # exactly 1 at v_a = 0
     lag = c.A43 - th
     return c.A92 * lag * x * (1.0 - gate) + c.A94 * v_a - A95 * gate * lag / (A96 + th)
 
@@ -220,7 +244,8 @@ def derivatives_at(x, N, v_a, c, n_scale) -> Rates:
     G_steady = s * G_ref * c.g_scale
     F = G_steady * n / (1.0 - n)
     bracket = theta_ddot * (theta_dot - s * c.A43) * BRACKET_UNIT / (s * s)
-    G = G_steady / (1.0 + math.exp(min(c.A90 * (c.A91 - v_a * v_a / (s * s)), 700.0)) * bracket * bracket)
+    gate = math.exp(min(c.A90 * (c.A91 - v_a * v_a / (s * s)), 700.0)) if v_a != 0.0 else c.gate_0
+    G = G_steady / (1.0 + gate * bracket * bracket)
     N_dot = F * (c.Z - N) - G * N
     return Rates(x_dot, N_dot, theta_dot, F, G, D, clipped)
 
@@ -309,7 +334,8 @@ def _constants(p: ParameterSet, **conditions) -> Constants:
     iso = isometric_constants(p)
     base = dict(
         l_cos=iso.l_cos, k_ref=p.k, A41=iso.A41, A42_0=iso.A42_0, A43=iso.A43, A44=iso.A44,
-        v_low=(iso.A41 - iso.A43) / iso.A44, T0=p.T0, x_0=0.0, x_a66=0.0, v_peak=0.0, x_peak=0.0, **conditions,
+        v_low=(iso.A41 - iso.A43) / iso.A44, T0=p.T0, x_0=0.0, x_a66=0.0, v_peak=0.0, x_peak=0.0,
+        gate_0=math.exp(min(p.A90 * (p.A91 - 0.0), 700.0)), **conditions,  # as derivatives_at writes it at v_a = 0
     )
     return Constants(**{name: base[name] if name in base else getattr(p, name) for name in Constants._fields})
 

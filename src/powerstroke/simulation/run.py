@@ -13,7 +13,7 @@ from functools import cached_property, lru_cache
 
 import numpy as np
 
-from .._frozen import ReadOnlyArrays, lock
+from .._frozen import FrozenDict, ReadOnlyArrays, lock
 from ..errors import NumericalError
 from ..models import get_model
 from ..parameters import ParameterSet
@@ -61,6 +61,21 @@ class SimulationResult(ReadOnlyArrays):
         if observables is not None and name in observables:
             return observables[name]
         raise AttributeError(f"{type(self).__name__} has no {name!r}")
+
+    @classmethod
+    def _assemble(cls, data: np.ndarray, m, flags: frozenset, **fields) -> "SimulationResult":
+        """The runner's result from its sample block (solvers.control rows, then the model's), without the
+        dataclass's field-by-field construction and freezing (a tenth of a short run): every array is a view of
+        the block, locked here, or new and locked, and the dicts are FrozenDicts, as __post_init__ leaves them."""
+        lock(data)  # the columns are views of it (and it may be a view of the engine's block): all read-only
+        self = object.__new__(cls)
+        self.__dict__.update({key: data[row] for key, row in _COMMON},  # rows of one C-ordered array: contiguous
+                             segment=lock(data[sc.ROW_SEGMENT].astype(np.int64)),
+                             observables=FrozenDict({o.name: lock(data[o.row] > 0.5) if o.name in flags else data[o.row]
+                                                     for o in m.observables}),
+                             **fields)
+        self.__dict__["stats"] = FrozenDict(self.stats)
+        return self
 
     @property
     def T0(self) -> float:
@@ -144,26 +159,23 @@ def simulate(protocol: Protocol, params: ParameterSet | None = None, rtol: float
     keep[1:] = t_all[1:] > np.maximum.accumulate(t_all)[:-1]
     if not keep.all():
         data = data[:, keep]
-    finite, flags = _rows(m)
-    for key, row in finite:
-        if not np.isfinite(data[row]).all():
-            raise NumericalError(f"the run produced a non-finite {key}; please report the protocol")
+    finite, finite_rows, flags = _rows(m)
+    if not np.isfinite(data[finite_rows]).all():  # one pass; then name the first
+        key = next(key for key, row in finite if not np.isfinite(data[row]).all())
+        raise NumericalError(f"the run produced a non-finite {key}; please report the protocol")
     m.finish_run(data, segments, c, stats)
     stats["wall_time_s"] = time.perf_counter() - started
-    lock(data)  # the columns are views of it (and it may be a view of the engine's block): all read-only
-    columns = {key: data[row] for key, row in _COMMON}  # rows of one C-ordered array: contiguous
-    observables = {o.name: data[o.row] > 0.5 if o.name in flags else data[o.row] for o in m.observables}
-    return SimulationResult(**columns, segment=data[sc.ROW_SEGMENT].astype(np.int64), observables=observables,
-                            segments=tuple(segments), constants=c, params=params, protocol=protocol, model=m,
-                            stats=stats)
+    return SimulationResult._assemble(data, m, flags, segments=tuple(segments), constants=c, params=params,
+                                      protocol=protocol, model=m, stats=stats)
 
 
 @lru_cache(maxsize=None)
-def _rows(m) -> tuple[tuple, frozenset]:
-    """(name, row) of the quantities a run must keep finite, and the names of the model's flags."""
+def _rows(m) -> tuple[tuple, np.ndarray, frozenset]:
+    """(name, row) of the quantities a run must keep finite, their rows, and the names of the model's flags."""
     finite = [("tension", sc.ROW_TENSION)] + [(o.name, o.row) for o in m.observables
                                                if (o.name in m.finite if m.finite is not None else o.unit != "flag")]
-    return tuple(finite), frozenset(o.name for o in m.observables if o.unit == "flag")
+    return (tuple(finite), np.array([row for _, row in finite], dtype=np.int64),
+            frozenset(o.name for o in m.observables if o.unit == "flag"))
 
 
 def _spec(seg: Segment, floor: float, model) -> np.ndarray:
@@ -202,7 +214,7 @@ def _integrate_compiled(m, eng, seg, spec, y, mode, c, tolerances, stats, chunks
     """One segment with the compiled engine, from state ``y`` and flags ``mode``, sampled every ``sample_dt``
     ms on the dense output (and at every step's end). Returns the end state and flags."""
     block, y, mode, info, counts, t_info = eng.integrate(spec, y.copy(), mode, c, tolerances[0], tolerances[1],
-                                                         sample_dt, MAX_STEPS, _method(m))
+                                                         sample_dt, MAX_STEPS, _method(m), False)
     status = info[eng.I_STATUS]
     if status != eng.OK:
         if status == eng.CHATTER:

@@ -42,6 +42,7 @@ from powerstroke.analysis.readings import extreme_between, interp_at, return_tim
 from powerstroke.solvers.control import (AMPLITUDE, DURATION, GRID_DT, KIND, KIND_LOAD, KIND_QUINTIC, LOAD_RAMP,
                                          ROW_T, ROW_TENSION, T_END, T_START, grid_position, grid_time)
 import powerstroke.models.thesis.kernels as model  # MODEL (solvers.build replaces this line per model)
+from powerstroke.solvers.hooks import no_light_sample
 
 N = model.N_STATES
 ACTIVE = model.ACTIVE  #: the states whose Jacobian columns may be nonzero
@@ -49,6 +50,7 @@ NA = ACTIVE.size
 PASSIVE = np.array([i for i in range(N) if i not in set(ACTIVE.tolist())], dtype=np.int64)
 NP = PASSIVE.size
 N_AUX, N_MODE, N_EVENTS, N_COUNTS, ROWS = model.N_AUX, model.N_MODE, model.N_EVENTS, model.N_COUNTS, model.ROWS
+light_sample = getattr(model, "light_sample", no_light_sample)  #: optional hook (docs/models.md)
 
 # --- statuses and counters returned by integrate ----------------------------------------------
 OK, TOO_MANY_STEPS, STEP_UNDERFLOW, CHATTER = 0, 1, 2, 4  #: a model's own stop statuses are >= 16
@@ -406,11 +408,13 @@ def _grow(B):
 # --- the integrator -------------------------------------------------------------------------------
 
 @njit_cached
-def integrate(spec, y0, mode0, c, rtol, atol, sample_dt, max_steps, method):
+def integrate(spec, y0, mode0, c, rtol, atol, sample_dt, max_steps, method, light):
     """Integrate one segment. Returns (B, y, mode, info, counts, t_info): the samples (ROWS x n, the
     model's rows), the final state and mode flags, counters (I_* indices; I_STATUS is OK, a failure or
     the model's own stop status), the model's own counters and the time of a failure or stop.
-    ``method``: AUTO, or DP / ROSENBROCK throughout (for tests)."""
+    ``method``: AUTO, or DP / ROSENBROCK throughout (for tests). ``light``: at the samples inside a step,
+    let the model's light_sample stand in for its right-hand side where it can (simulate_many, which keeps
+    only the rows light_sample keeps right); the steps, the events and every step end are as without it."""
     t, t_end = spec[T_START], spec[T_END]
     t_stop = t_end  # the load ramp's end is a step boundary (the load has a kink there)
     if spec[KIND] == KIND_LOAD and 0.0 < spec[LOAD_RAMP] < t_end - t:
@@ -536,8 +540,9 @@ def integrate(spec, y0, mode0, c, rtol, atol, sample_dt, max_steps, method):
                     _ros_dense(y, y_new, Dd, s, ys)
                 else:
                     _dp_dense(y, h, K, s, ys, work7)
-                model.rhs(t + s * h, ys, spec, c, mode, dys, auxs)
-                nfev += 1
+                if not (light and light_sample(t + s * h, ys, spec, c, mode, auxs)):
+                    model.rhs(t + s * h, ys, spec, c, mode, dys, auxs)
+                    nfev += 1
                 model.events(t + s * h, ys, auxs, spec, c, mode, g)
             else:
                 s = 1.0
@@ -767,7 +772,7 @@ def integrate_runs(first, last, specs, seg_of_run, y0s, modes0, consts, const_of
         status[r] = OK
         for k in range(seg_of_run[r], seg_of_run[r + 1]):
             B, y, mode, info, counts, t_info = integrate(specs[k], y, mode, c, rtol, atol, sample_dts[k], max_steps,
-                                                         method)
+                                                         method, np.bool_(True))
             S, n = _keep(S, n, B, rows)
             if k == seg_of_run[r + 1] - 1 or info[I_STATUS] != OK:
                 for i in range(ROWS):

@@ -40,6 +40,12 @@ def plain_start(rhs, events):
 
 
 @njit
+def no_light_sample(t, y, spec, c, mode, aux):
+    """A model without a light sample: the engine evaluates its right-hand side at every sample."""
+    return False
+
+
+@njit
 def no_events(t, y, aux, spec, c, mode, g):
     """For a model without events (N_EVENTS = 0: g has one unused entry)."""
     g[0] = 1.0

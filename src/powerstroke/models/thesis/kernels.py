@@ -240,6 +240,18 @@ def skip_column(j, spec, mode):
     return j == V_A and not (spec[KIND] == KIND_LOAD and spec[MASS] > 0.0)
 
 
+@njit
+def light_sample(t, y, spec, c, mode, aux):
+    """At a sample inside a step under length control with x_bar free (simulate_many): v_a, all that the
+    events and the tension need (the other aux entries are NaN, so their rows are too). False otherwise."""
+    if spec[KIND] == KIND_LOAD or mode[PINNED] != 0:
+        return False  # the events need x_dot (pinned) or the force balance (load)
+    aux[0] = velocity(t, y, spec, c, mode[SLACK] != 0)
+    for j in range(1, N_AUX):
+        aux[j] = math.nan
+    return True
+
+
 @njit_inline
 def record(B, n, t, y, aux, spec, c, mode):
     """Sample n (column n of B)."""

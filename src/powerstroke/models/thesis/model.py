@@ -119,7 +119,7 @@ class ThesisModel(Model):
         refuse_trapped_beyond_pole(data, segments, c)
         at_bound = data[k.ROW_D_BOUND] > 0.5
         # how long the regularisation governed x_bar: the intervals that start at a sample where D is at its bound
-        stats["time_at_D_bound_ms"] = float(np.sum(np.diff(data[0])[at_bound[:-1]]))
+        stats["time_at_D_bound_ms"] = float(np.sum(np.diff(data[0])[at_bound[:-1]])) if at_bound.any() else 0.0
 
     def length_step_features(self, result, start, end, amplitude, T0):
         """Sec. 5.2's readings: T1 the extreme during the step, T2 when x_bar is back at its isometric value."""

@@ -34,7 +34,10 @@ def refuse_trapped_beyond_pole(data, segments, c: Constants, x_row: int = k.ROW_
     (100 times the passage, 1/600 of the trap's own time constant) or until the run ends. Refused, never
     returned as a result. ``x_row``, ``v_row``: the rows of x_bar and of its half-sarcomere's velocity (the
     series model records those of its most extended half-sarcomere)."""
-    held = (data[x_row] >= eq_5_10_pole(c)) & (np.abs(data[v_row]) < eq_5_10_pole_speed(c))
+    pole = eq_5_10_pole(c)
+    if not data[x_row].max() >= pole:  # the common case, in one pass (a NaN is never held, as below)
+        return
+    held = (data[x_row] >= pole) & (np.abs(data[v_row]) < eq_5_10_pole_speed(c))
     if not held.any():
         return
     t = data[ROW_T]
