@@ -1,8 +1,9 @@
 """numba when it is installed; plain Python otherwise (same results, slower).
 
-Three decorators:
+Four decorators:
 * ``njit`` compiles a function without caching, so numba can inline it into its callers
   (cached callees are linked, not inlined: measured twice as slow here);
+* ``njit_no_refcount``, the same without numba's reference counting (the engine's hot inner functions);
 * ``njit_inline``, the same inlined by numba itself into every caller (a model's hot hooks);
 * ``njit_cached`` compiles an entry point and caches it on disk.
 
@@ -149,6 +150,15 @@ def python_function(fn):
     dispatcher would compile it (about a second in every new process, since ``njit`` is not
     disk-cached)."""
     return getattr(fn, "py_func", fn)
+
+
+def njit_no_refcount(fn):
+    """``njit`` without numba's reference counting (its private ``_nrt=False`` flag): for the engine's hot inner
+    functions, which take arrays and allocate none. numba increfs and decrefs every array argument and every
+    array a hook inlined into the function binds, with atomic operations its pruning pass leaves where the
+    function branches: measured on the thesis model, 40% of the engine's time in a 0.5 s tetanus. Such a function
+    must not allocate, return or store an array (numba refuses to compile one that allocates)."""
+    return fn if _numba_njit is None else _numba_njit(_nrt=False, **_OPTIONS)(fn)
 
 
 def njit_cached(fn):

@@ -37,7 +37,7 @@ import math
 
 import numpy as np
 
-from powerstroke._jit import njit, njit_cached
+from powerstroke._jit import njit, njit_cached, njit_no_refcount
 from powerstroke.analysis.readings import extreme_between, interp_at, return_time
 from powerstroke.solvers.control import (AMPLITUDE, DURATION, GRID_DT, KIND, KIND_LOAD, KIND_QUINTIC, LOAD_RAMP,
                                          ROW_T, ROW_TENSION, T_END, T_START, grid_position, grid_time)
@@ -137,7 +137,7 @@ FD_TIME = 6e-6  #: central-difference increment of the time derivative, relative
 
 # --- small pieces ---------------------------------------------------------------------------------
 
-@njit
+@njit_no_refcount
 def _crossed(ga, gb):
     """The first event whose value crosses zero downward between ga and gb, or -1."""
     for i in range(N_EVENTS):
@@ -163,14 +163,14 @@ def _growth(err, err_old, order, after_reject):
     return min(factor, 1.0) if after_reject else factor
 
 
-@njit
+@njit_no_refcount
 def _copy(src, dst):
     """dst[:] = src (an explicit loop: numba's slice assignment costs ~0.15 us)."""
     for j in range(src.size):
         dst[j] = src[j]
 
 
-@njit
+@njit_no_refcount
 def _norm(y, y_new, e, rtol, atol):
     total = 0.0
     for j in range(N):
@@ -181,7 +181,7 @@ def _norm(y, y_new, e, rtol, atol):
 
 # --- Dormand-Prince ---------------------------------------------------------------------------
 
-@njit
+@njit_no_refcount
 def _dp_step(t, y, h, spec, c, mode, K, y_new, y6, aux):
     """One DP step from (t, y) with K[0] = f(t, y) (FSAL). Fills K[1:], y_new, the stage-6
     argument y6 and aux at y_new. Returns the number of clipped evaluations."""
@@ -198,7 +198,7 @@ def _dp_step(t, y, h, spec, c, mode, K, y_new, y6, aux):
     return clipped
 
 
-@njit
+@njit_no_refcount
 def _dp_error(y, y_new, h, K, rtol, atol, e):
     for j in range(N):
         acc = 0.0
@@ -208,7 +208,7 @@ def _dp_error(y, y_new, h, K, rtol, atol, e):
     return _norm(y, y_new, e, rtol, atol)
 
 
-@njit
+@njit_no_refcount
 def _dp_dense(y, h, K, s, out, b):
     """The quartic dense output at t + s h; b is a work array of 7."""
     for k in range(7):
@@ -220,7 +220,7 @@ def _dp_dense(y, h, K, s, out, b):
         out[j] = y[j] + h * acc
 
 
-@njit
+@njit_no_refcount
 def _dp_stiffness(h, K, y_new, y6):
     """h |lambda| estimated from the last two stages (both at t + h), as in Hairer's dopri5."""
     num = 0.0
@@ -233,7 +233,7 @@ def _dp_stiffness(h, K, y_new, y6):
 
 # --- Rosenbrock ------------------------------------------------------------------------------------
 
-@njit
+@njit_no_refcount
 def _jacobian(t, y, f0, spec, c, mode, t_stop, J, ft, tmp, fj, aux):
     """Finite-difference Jacobian columns of the active states and the time derivative.
     Returns the number of evaluations."""
@@ -270,7 +270,7 @@ def _jacobian(t, y, f0, spec, c, mode, t_stop, J, ft, tmp, fj, aux):
     return n
 
 
-@njit
+@njit_no_refcount
 def _lu(M, piv):
     """In-place LU with partial pivoting of the NA x NA matrix M. False if singular."""
     for k in range(NA):
@@ -291,7 +291,7 @@ def _lu(M, piv):
     return True
 
 
-@njit
+@njit_no_refcount
 def _solve(M, piv, b):
     for k in range(NA):
         p = piv[k]
@@ -306,7 +306,7 @@ def _solve(M, piv, b):
         b[i] /= M[i, i]
 
 
-@njit
+@njit_no_refcount
 def _ros_step(t, y, h, spec, c, mode, J, ft, f0, U, y_new, tmp, fs, aux, M, piv, rhs_a, rhs_n):
     """One Rosenbrock step; U[-1] is the error estimate. Returns (clipped evaluations, evaluations, ok).
     rhs_a (NA) and rhs_n (N) are work arrays. The passive states (outputs of the dynamics) follow the
@@ -352,7 +352,7 @@ def _ros_step(t, y, h, spec, c, mode, J, ft, f0, U, y_new, tmp, fs, aux, M, piv,
     return clipped, nfev, True
 
 
-@njit
+@njit_no_refcount
 def _ros_dense_prepare(U, Dd):
     for r in range(3):
         for i in range(N):
@@ -362,13 +362,13 @@ def _ros_dense_prepare(U, Dd):
             Dd[r, i] = acc
 
 
-@njit
+@njit_no_refcount
 def _ros_dense(y, y_new, Dd, s, out):
     for i in range(N):
         out[i] = (1.0 - s) * y[i] + s * (y_new[i] + (1.0 - s) * (Dd[0, i] + s * (Dd[1, i] + s * Dd[2, i])))
 
 
-@njit
+@njit_no_refcount
 def _spectral_radius(J, B, B2):
     """Estimate of the spectral radius of the active block: ||B^8||^(1/8) (Gelfand), which for
     small non-normal matrices is much closer to it than ||B||. B, B2: NA x NA work arrays."""
@@ -406,6 +406,47 @@ def _grow(B):
 
 
 # --- the integrator -------------------------------------------------------------------------------
+
+@njit_no_refcount
+def _sample_step(t, h, t_b, last, y, y_new, K, Dd, ros, spec, c, mode, k_first, n_sub, record_end, light, B, n, ys,
+                 dys, auxs, aux1, g_prev, g, work7):
+    """The samples of an accepted step from (t, y) to (t + h, y_new), on the dense output (the fixed grid's
+    points k_first.. or n_sub - 1 evenly spaced, then the step's end if record_end), with the events checked at
+    each; B has room for n_sub more. Returns (n, the first event crossed or -1, the last s without it, the s
+    with it, evaluations). g_prev holds the events' values at the last sample without a crossing (at the
+    step's end if none), g at the crossing."""
+    which = -1
+    s_lo = 0.0
+    s_hi = 1.0
+    nfev = 0
+    grid = spec[GRID_DT]
+    for i in range(1, n_sub + 1):
+        if i < n_sub:
+            s = (grid_time(k_first + i - 1, spec) - t) / h if grid > 0.0 else i / n_sub
+            if ros:
+                _ros_dense(y, y_new, Dd, s, ys)
+            else:
+                _dp_dense(y, h, K, s, ys, work7)
+            if not (light and light_sample(t + s * h, ys, spec, c, mode, auxs)):
+                model.rhs(t + s * h, ys, spec, c, mode, dys, auxs)
+                nfev += 1
+            model.events(t + s * h, ys, auxs, spec, c, mode, g)
+        else:
+            s = 1.0
+            _copy(y_new, ys)
+            _copy(aux1, auxs)
+            model.events(t + h, y_new, aux1, spec, c, mode, g)
+        which = _crossed(g_prev, g)
+        if which >= 0:
+            s_hi = s
+            break
+        if i < n_sub or record_end:
+            model.record(B, n, t + s * h if i < n_sub else (t_b if last else t + h), ys, auxs, spec, c, mode)
+            n += 1
+        s_lo = s
+        _copy(g, g_prev)
+    return n, which, s_lo, s_hi, nfev
+
 
 @njit_cached
 def integrate(spec, y0, mode0, c, rtol, atol, sample_dt, max_steps, method, light):
@@ -530,36 +571,11 @@ def integrate(spec, y0, mode0, c, rtol, atol, sample_dt, max_steps, method, ligh
         else:
             k_first = 0
             n_sub = max(1, int(math.ceil(h / sample_dt - 1e-9)))
-        which = -1
-        s_lo = 0.0
-        s_hi = 1.0
-        for i in range(1, n_sub + 1):
-            if i < n_sub:
-                s = (grid_time(k_first + i - 1, spec) - t) / h if grid > 0.0 else i / n_sub
-                if ros:
-                    _ros_dense(y, y_new, Dd, s, ys)
-                else:
-                    _dp_dense(y, h, K, s, ys, work7)
-                if not (light and light_sample(t + s * h, ys, spec, c, mode, auxs)):
-                    model.rhs(t + s * h, ys, spec, c, mode, dys, auxs)
-                    nfev += 1
-                model.events(t + s * h, ys, auxs, spec, c, mode, g)
-            else:
-                s = 1.0
-                _copy(y_new, ys)
-                _copy(aux1, auxs)
-                model.events(t + h, y_new, aux1, spec, c, mode, g)
-            which = _crossed(g_prev, g)
-            if which >= 0:
-                s_hi = s
-                break
-            if i < n_sub or record_end:
-                if n >= B.shape[1]:
-                    B = _grow(B)
-                model.record(B, n, t + s * h if i < n_sub else (t_b if last else t + h), ys, auxs, spec, c, mode)
-                n += 1
-            s_lo = s
-            g_prev, g = g, g_prev  # g is written before it is read again: swap, not copy
+        while n + n_sub > B.shape[1]:  # room for every sample of the step: _sample_step allocates nothing
+            B = _grow(B)
+        n, which, s_lo, s_hi, nf = _sample_step(t, h, t_b, last, y, y_new, K, Dd, ros, spec, c, mode, k_first, n_sub,
+                                                record_end, light, B, n, ys, dys, auxs, aux1, g_prev, g, work7)
+        nfev += nf
 
         if which < 0:  # no event: accept the whole step
             t = t_b if last else t + h
