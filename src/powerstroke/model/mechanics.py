@@ -17,7 +17,7 @@ from .._jit import njit
 from ..parameters import ParameterSet
 from .isometric import head_power
 
-__all__ = ["theta_ss", "peak_torque", "x_ss", "dx_ss", "head_power", "tension"]
+__all__ = ["theta_ss", "peak_torque", "x_ss", "dx_ss", "x_and_slope", "head_power", "tension"]
 
 
 @njit
@@ -69,6 +69,19 @@ def dx_ss(v, c):
     th = theta_ss(v, c)
     root = math.sqrt(max(c.A41 * c.A41 - th * th, 1e-300))
     return (dpeak_torque(v, c) * root - peak_torque(v, c) * th * dtheta_ss(v, c) / root) / (c.A41 * c.l_cos * c.k_ref)
+
+
+@njit
+def x_and_slope(v, c):
+    """(x_ss(v, c), dx_ss(v, c)) from one theta, root and A42: the two as written above, bit for bit (their
+    roots differ only below 1e-300), for the Newton iteration that inverts Eq. 4.23 (model.transient)."""
+    th = theta_ss(v, c)
+    s2 = c.A41 * c.A41 - th * th
+    root_d = math.sqrt(max(s2, 1e-300))
+    root = root_d if s2 >= 1e-300 else math.sqrt(max(s2, 0.0))
+    A42 = peak_torque(v, c)
+    den = c.A41 * c.l_cos * c.k_ref
+    return A42 * root / den, (dpeak_torque(v, c) * root_d - A42 * th * dtheta_ss(v, c) / root_d) / den
 
 
 def tension(N_s, x_bar, p: ParameterSet):

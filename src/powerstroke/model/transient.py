@@ -34,7 +34,7 @@ from ..errors import InputError
 from ..parameters import ParameterSet
 from .activation import condition_scales, overlap_bridges
 from .isometric import isometric_constants
-from .mechanics import dtheta_ss, dx_ss, theta_ss, x_ss
+from .mechanics import dtheta_ss, dx_ss, theta_ss, x_and_slope, x_ss
 from .rates import reference_F_G
 
 D_MIN = 0.05  #: lower bound of 1 - phi theta' (regularisation, see module docstring)
@@ -126,14 +126,14 @@ def steady_velocity(x, c):
         lo, hi = c.A66, c.v_peak
     v = _rational_start(x, lo, hi, c)
     for _ in range(60):
-        f = x_ss(v, c) - x
+        x_v, d = x_and_slope(v, c)  # the slope at the v returned is the one theta' needs
+        f = x_v - x
         if abs(f) < 1e-12 or hi - lo < 1e-13:
-            break
+            return v, dtheta_ss(v, c) / max(d, 1e-12)
         if f > 0.0:
             hi = v
         else:
             lo = v
-        d = dx_ss(v, c)
         step = v - f / d if d > 0.0 else 0.5 * (lo + hi)
         v = step if lo < step < hi else 0.5 * (lo + hi)
     return v, dtheta_ss(v, c) / max(dx_ss(v, c), 1e-12)
