@@ -130,3 +130,40 @@ def test_steady_state_keeps_the_shape_of_its_velocities():
     for name in ("theta_dot", "A42", "x_bar", "F", "G", "tension"):
         assert np.array_equal(getattr(square, name).ravel(), getattr(flat, name)), name
         assert np.array_equal(getattr(strided, name), getattr(flat, name)), name
+
+
+# --- the inversion of Eq. 4.23 the dynamic model makes at every evaluation (model.transient.steady_velocity) ---
+
+def _python(fn):
+    from powerstroke._jit import python_function
+
+    return python_function(fn)
+
+
+def test_x_and_slope_is_x_ss_and_dx_ss_bit_for_bit():
+    """The Newton iteration takes both from one theta, root and A42 (mechanics.x_and_slope); its results must be
+    the two functions' exactly, or the model's numbers would move with an optimisation (tolerance: none)."""
+    from powerstroke.model.mechanics import dx_ss, x_and_slope, x_ss
+    from powerstroke.model.transient import build_constants
+
+    c = build_constants(THESIS)
+    fused, x, dx = _python(x_and_slope), _python(x_ss), _python(dx_ss)
+    for v in np.concatenate([np.linspace(-2.2, 0.0, 200), np.linspace(0.0, c.A66, 200),
+                             np.linspace(c.A66, c.v_peak, 400), [c.v_low, c.v_peak, 30.0]]):
+        assert fused(float(v), c) == (x(float(v), c), dx(float(v), c))
+
+
+def test_steady_velocity_inverts_eq_4_23_on_every_piece():
+    """v*(x_bar) from the rational start and Newton: x_ss(v*(x)) = x to the iteration's 1e-12 nm (its stopping
+    test), and theta' = dtheta/dv / (dx_ss/dv) at v*, on the shortening branch, the A66 piece and the stretch piece
+    (from x_bar_0 to just below the peak, where dx_ss/dv falls to 0 and theta' grows without bound)."""
+    from powerstroke.model.mechanics import dtheta_ss, dx_ss, x_ss
+    from powerstroke.model.transient import build_constants, steady_velocity
+
+    c = build_constants(THESIS)
+    inverse, x, dx, dth = _python(steady_velocity), _python(x_ss), _python(dx_ss), _python(dtheta_ss)
+    for xb in np.concatenate([np.linspace(0.05, c.x_0, 50, endpoint=False), np.linspace(c.x_0, c.x_a66, 50),
+                              np.linspace(c.x_a66, c.x_peak - 1e-3, 100)]):
+        v, slope = inverse(float(xb), c)
+        assert abs(x(v, c) - xb) <= 1e-12 * 1.01
+        assert slope == pytest.approx(dth(v, c) / dx(v, c), rel=1e-9)
