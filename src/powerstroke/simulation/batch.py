@@ -125,22 +125,33 @@ def simulate_many(protocol: Protocol, params: ParameterSet | None = None, *, var
     t_status = np.zeros(n)
     amplitude_at = {index: q for index, q in zip([segments[q].step_index for q in q_steps], q_steps)}
 
+    # The segments before the first varied step are the same for every run of a case: integrated once per case
+    # (engine.integrate_start, the runs' own integration), each run starts where they end.
+    shared = min(amplitude_at[index] for index in step_columns.values()) if step_columns else 0
+    start = _shared_start(eng, cases, shared, sample_dts, (rtol, atol), method, read_row, refusal_row)
+    if start is None:  # a shared segment fails: every run integrates it, and is rerun by simulate for its error
+        shared = 0
+        start = y0_of_case, mode0_of_case, np.zeros((len(cases), 4, 1)), np.zeros(len(cases), dtype=np.int64)
+    y_start, mode_start, S0s, n0s = start
+    own = n_seg - shared  # segments each run integrates itself
+
     def chunk(lo: int, hi: int) -> None:
         runs = hi - lo
-        specs = np.array([case.specs for case in cases])[setting_of_run[lo:hi]] if len(cases) > 1 else \
-            np.broadcast_to(cases[0].specs, (runs, n_seg, sc.SPEC_SIZE)).copy()
+        specs = np.array([case.specs[shared:] for case in cases])[setting_of_run[lo:hi]] if len(cases) > 1 else \
+            np.broadcast_to(cases[0].specs[shared:], (runs, own, sc.SPEC_SIZE)).copy()
         for name, index in step_columns.items():
-            specs[:, amplitude_at[index], sc.AMPLITUDE] = columns[name][lo:hi]
-        specs = specs.reshape(runs * n_seg, sc.SPEC_SIZE)
-        seg_of_run = np.arange(runs + 1, dtype=np.int64) * n_seg
-        step_seg = (np.arange(runs, dtype=np.int64)[:, None] * n_seg + np.array(q_steps, dtype=np.int64)).ravel()
+            specs[:, amplitude_at[index] - shared, sc.AMPLITUDE] = columns[name][lo:hi]
+        specs = specs.reshape(runs * own, sc.SPEC_SIZE)
+        seg_of_run = np.arange(runs + 1, dtype=np.int64) * own
+        step_seg = (np.arange(runs, dtype=np.int64)[:, None] * own + np.array(q_steps, dtype=np.int64) - shared).ravel()
         step_of_run = np.arange(runs + 1, dtype=np.int64) * n_steps
         case_of = setting_of_run[lo:hi]
         out = np.full((runs * n_steps, 4), np.nan)
-        eng.integrate_runs(0, runs, specs, seg_of_run, y0_of_case[case_of], mode0_of_case[case_of], consts,
-                           case_of, rtol, atol, np.tile(sample_dts, runs), MAX_STEPS, method, step_seg, step_of_run,
-                           T1_MARGIN, read_row, refs_of_case[case_of], m.batch_t2_tolerance, T2_AFTER_MS, refusal_row,
-                           out, run_out[lo:hi], last_sample[lo:hi], status[lo:hi], t_status[lo:hi])
+        eng.integrate_runs(0, runs, specs, seg_of_run, y_start[case_of], mode_start[case_of], consts,
+                           case_of, rtol, atol, np.tile(sample_dts[shared:], runs), MAX_STEPS, method, step_seg,
+                           step_of_run, T1_MARGIN, read_row, refs_of_case[case_of], m.batch_t2_tolerance, T2_AFTER_MS,
+                           refusal_row, out, run_out[lo:hi], last_sample[lo:hi], status[lo:hi], t_status[lo:hi],
+                           S0s, n0s)
         step_out[lo * n_steps:hi * n_steps] = out
 
     bounds = [(lo, min(lo + CHUNK, n)) for lo in range(0, n, CHUNK)]
@@ -212,6 +223,31 @@ def _case(m, base: ParameterSet, protocol: Protocol, setting: dict) -> _Case:
     segments[0] = m.begin_segment(segments[0], y0, mode0, c, floor)  # as simulate does (later ones: the engine's mode)
     specs = np.array([_spec(seg, floor, m) for seg in segments])
     return _Case(params, here, segments, specs, c, y0, mode0, T0)
+
+
+def _shared_start(eng, cases: list, shared: int, sample_dts: np.ndarray, tolerances, method: int, read_row: int,
+                  refusal_row: int):
+    """Each case's first ``shared`` segments integrated once: (start states, start modes, kept rows S0s, their
+    counts n0s), as engine.integrate_runs takes them; None if one of them fails."""
+    n_states, n_mode = cases[0].y0.size, cases[0].mode0.size
+    y_start, mode_start = np.empty((len(cases), n_states)), np.empty((len(cases), n_mode), dtype=np.int64)
+    kept = []
+    for i, case in enumerate(cases):
+        if shared == 0:
+            y_start[i], mode_start[i] = case.y0, case.mode0
+            kept.append(np.zeros((4, 0)))
+            continue
+        S, n, y, mode, status, _ = eng.integrate_start(case.specs[:shared], case.y0, case.mode0, case.c, *tolerances,
+                                                       sample_dts[:shared], MAX_STEPS, method, read_row, refusal_row)
+        if status != 0:
+            return None
+        y_start[i], mode_start[i] = y, mode
+        kept.append(S[:, :n])
+    n0s = np.array([S.shape[1] for S in kept], dtype=np.int64)
+    S0s = np.zeros((len(cases), 4, max(1, int(n0s.max()))))
+    for i, S in enumerate(kept):
+        S0s[i, :, :S.shape[1]] = S
+    return y_start, mode_start, S0s, n0s
 
 
 def _columns(vary) -> tuple[dict, int]:

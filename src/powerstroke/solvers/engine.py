@@ -765,9 +765,29 @@ def _keep(S, n, B, rows):
 
 
 @njit_cached
+def integrate_start(specs, y0, mode0, c, rtol, atol, sample_dts, max_steps, method, read_row, refusal_row):
+    """The segments specs[0], specs[1], ... from (y0, mode0), integrated and kept as integrate_runs integrates and
+    keeps a run's: (S, n, y, mode, status, t_status), S[:, :n] the kept rows (time, tension, row read_row and
+    row refusal_row; ROW_T where one is < 0), the state and mode at the end, OK or the first failure and its
+    time. The start that the runs of a batch share (simulation.batch), integrated once."""
+    rows = np.array([ROW_T, ROW_TENSION, max(read_row, ROW_T), max(refusal_row, ROW_T)], dtype=np.int64)
+    y = y0.copy()
+    mode = mode0.copy()
+    S = np.empty((4, 1024))
+    n = 0
+    for k in range(specs.shape[0]):
+        B, y, mode, info, counts, t_info = integrate(specs[k], y, mode, c, rtol, atol, sample_dts[k], max_steps,
+                                                     method, np.bool_(True))
+        S, n = _keep(S, n, B, rows)
+        if info[I_STATUS] != OK:
+            return S, n, y, mode, info[I_STATUS], t_info
+    return S, n, y, mode, np.int64(OK), 0.0
+
+
+@njit_cached
 def integrate_runs(first, last, specs, seg_of_run, y0s, modes0, consts, const_of, rtol, atol, sample_dts,
                    max_steps, method, step_seg, step_of_run, t1_margin, read_row, refs, tol, after_ms, refusal_row,
-                   step_out, run_out, last_sample, status, t_status):
+                   step_out, run_out, last_sample, status, t_status, S0s, n0s):
     """Runs first..last-1 of a batch, each a sequence of segments (run r's are specs[seg_of_run[r]:
     seg_of_run[r + 1]], started from y0s[r], modes0[r] with constants consts[const_of[r]]) integrated as
     ``integrate`` does for the runner (with ``method``, the runner's for the model), and read as analysis.transients reads them (analysis.readings): for each
@@ -777,14 +797,19 @@ def integrate_runs(first, last, specs, seg_of_run, y0s, modes0, consts, const_of
     ramp, or (read_row < 0) ``after_ms`` after it. Fills run_out[r] (R_*; the refusal row's maximum NaN if
     refusal_row < 0), last_sample[r] (the run's last sample, every row), status[r] (OK, a failure, the model's
     own stop or NONFINITE) and t_status[r]. Writes only rows of its own runs: callers run disjoint ranges side
-    by side (compiled without the GIL)."""
+    by side (compiled without the GIL). S0s[const_of[r]][:, :n0s[const_of[r]]]: the kept rows (time, tension, the
+    reading's and the refusal's rows) of segments integrated before y0s[r], shared by the runs of those constants
+    (simulation.batch integrates a common start once), or n0s 0."""
     rows = np.array([ROW_T, ROW_TENSION, max(read_row, ROW_T), max(refusal_row, ROW_T)], dtype=np.int64)
     for r in range(first, last):
         c = consts[const_of[r]]
         y = y0s[r].copy()
         mode = modes0[r].copy()
-        S = np.empty((4, 1024))
-        n = 0
+        n = n0s[const_of[r]]
+        S = np.empty((4, max(1024, 2 * n)))
+        for i in range(4):
+            for m in range(n):
+                S[i, m] = S0s[const_of[r], i, m]
         status[r] = OK
         for k in range(seg_of_run[r], seg_of_run[r + 1]):
             B, y, mode, info, counts, t_info = integrate(specs[k], y, mode, c, rtol, atol, sample_dts[k], max_steps,
