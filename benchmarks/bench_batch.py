@@ -4,7 +4,8 @@ a 0.5 s tetanus through simulate, and steady_state at one velocity.
     python benchmarks/bench_batch.py            # about a minute
     python benchmarks/bench_batch.py --runs N   # simulate_many's runs per timing (default 40000)
 
-Every case is compiled and warmed first; each figure is the best of bench_dynamics.REPEAT timings. The length steps are the
+Every case is compiled and warmed first; each figure is the best of bench_dynamics.REPEAT timings, and the two
+single calls (tetanus, steady state) are also timed one call at a time (median and fastest of many). The length steps are the
 issue's: 0.2 ms steps of random amplitude (-6 to +3 nm, a fixed seed) after a 1 ms isometric hold, 50 ms of
 recovery, read for T1, T2 and the final tension. The loop of simulate reads each run as `powerstroke steps`
 does (experiments.length_step's reading, the model's length_step_features). The last lines check that the
@@ -14,6 +15,7 @@ two agree, run by run, within the issue's 1e-6 T0 (they share the integrator, so
 from __future__ import annotations
 
 import argparse
+import time
 
 import numpy as np
 
@@ -70,9 +72,26 @@ def main():
     tetanus = Protocol(steps=(Activate(500.0),))
     n = 200
     s = best_of(lambda: [ps.simulate(tetanus) for _ in range(n)]) / n
-    print(f"simulate, 0.5 s tetanus: {s * 1e3:.3f} ms (target < 0.25 ms)")
+    low, middle = single_calls(lambda: ps.simulate(tetanus), 2000)
+    print(f"simulate, 0.5 s tetanus: {s * 1e3:.3f} ms a call in loops of {n}; single calls: median "
+          f"{middle * 1e3:.3f} ms, fastest {low * 1e3:.3f} ms (target < 0.25 ms)")
     s = best_of(lambda: [ps.steady_state(0.5) for _ in range(1000)]) / 1000
-    print(f"steady_state at one velocity: {s * 1e6:.1f} us (target < 20 us)")
+    low, middle = single_calls(lambda: ps.steady_state(0.5), 20000)
+    print(f"steady_state at one velocity: {s * 1e6:.1f} us a call in loops of 1000; single calls: median "
+          f"{middle * 1e6:.1f} us, fastest {low * 1e6:.1f} us (target < 20 us)")
+
+
+def single_calls(fn, n):
+    """(fastest, median) of n single calls of fn [s]: on a shared machine the loop's mean carries whatever else
+    ran meanwhile (timings of one call here move by 30% from minute to minute); the median is a call's typical
+    cost with Python's garbage collection included, the fastest its cost undisturbed."""
+    fn()
+    times = np.empty(n)
+    for i in range(n):
+        start = time.perf_counter()
+        fn()
+        times[i] = time.perf_counter() - start
+    return float(times.min()), float(np.median(times))
 
 
 if __name__ == "__main__":

@@ -493,7 +493,10 @@ def integrate(spec, y0, mode0, c, rtol, atol, sample_dt, max_steps, method, ligh
     BA = np.empty((NA, NA))
     BAb = np.empty((NA, NA))
 
-    B = np.empty((ROWS, int(min((t_end - t) / max(sample_dt, 1e-9), 1e6)) + 64))
+    # room for the samples (the grid's points, or one per sample_dt) and the steps' ends, with a quarter to
+    # spare: a block that grows is copied (_grow), and the steps' ends alone made the 0.5 s tetanus's grow
+    samples = grid_position(t_end, spec) if spec[GRID_DT] > 0.0 else (t_end - t) / max(sample_dt, 1e-9)
+    B = np.empty((ROWS, int(min(1.25 * samples, 1e6)) + 64))
 
     status, nfev = model.start(t, y, spec, c, mode, counts, K[0], aux0, g_prev)
     # Constants passed to compiled functions are wrapped (np.int64, np.bool_): numba compiles the
