@@ -15,6 +15,7 @@ import sys
 
 import numpy as np
 
+from powerstroke.errors import PowerstrokeError
 from powerstroke.models import registry
 from powerstroke.models.base import ModelCannot
 from powerstroke.protocols.schema import Activate, Hold, LengthStep, Protocol
@@ -50,7 +51,11 @@ def main(quick=False, names=None):
         if names and name not in names:
             continue
         for case, fn in cases(model).items():
-            ours = best_of(lambda: fn("compiled"), REPEAT)
+            try:
+                ours = best_of(lambda: fn("compiled"), REPEAT)
+            except PowerstrokeError as err:  # e.g. thesis_series refuses the ladder's fast releases
+                print(f"{name:<14} {case:<38} {'refused':>14}: {str(err).splitlines()[0][:90]}")
+                continue
             if quick:
                 print(f"{name:<14} {case:<38} {ours * 1e3:14.3f}")
                 continue

@@ -121,10 +121,13 @@ def steady_velocity(x, c):
         v = (th - c.A43) / c.A44
         return v, c.A44 / max(dx_ss(v, c), 1e-12)
     if x < c.x_a66:
+        # the secant start (2-3 iterations on this short piece). The rational start below moved v here by 5e-14,
+        # and that made scipy's LSODA stall at the jump of x_ss at A66 (theta_dot jumps there) in +4 nm steps
         lo, hi = 0.0, c.A66
+        v = lo + (hi - lo) * (x - c.x_0) / (c.x_a66 - c.x_0)
     else:
         lo, hi = c.A66, c.v_peak
-    v = _rational_start(x, lo, hi, c)
+        v = _rational_start(x, lo, hi, c)
     for _ in range(60):
         x_v, d = x_and_slope(v, c)  # the slope at the v returned is the one theta' needs
         f = x_v - x
@@ -141,7 +144,7 @@ def steady_velocity(x, c):
 
 @njit
 def _rational_start(x, lo, hi, c):
-    """A start for steady_velocity's Newton iteration on the stretch pieces (lo < v < hi): Eq. 4.23,
+    """A start for steady_velocity's Newton iteration on the stretch piece (lo < v < hi): Eq. 4.23,
     x = K (A63 v + 1)/(A64 v + 1) R(v) with R = sqrt(A41^2 - theta_dot^2)/A41 and K = A42_0/(l cos k_ref),
     solved for v with R held at its value one guess back (from R = 1), twice. The rational factor A42 of
     Eq. 4.41 is what makes x rise steeply at small stretch rates (x is within 1.2 nm of its peak at
@@ -154,8 +157,7 @@ def _rational_start(x, lo, hi, c):
         den = x * c.A64 - K * c.A63 * R
         v = (K * R - x) / den if den != 0.0 else math.nan
         if not lo <= v <= hi:
-            x_lo, x_hi = (c.x_0, c.x_a66) if hi <= c.A66 else (c.x_a66, c.x_peak)
-            return lo + (hi - lo) * (x - x_lo) / (x_hi - x_lo)
+            return lo + (hi - lo) * (x - c.x_a66) / (c.x_peak - c.x_a66)
         th = theta_ss(v, c)
         R = math.sqrt(max(c.A41 * c.A41 - th * th, 0.0)) / c.A41
     return v
