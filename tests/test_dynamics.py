@@ -46,7 +46,13 @@ def test_length_trace_is_followed_exactly():
     [{"kind": "hold", "duration": "1 ms"}, {"kind": "length_step", "amplitude": "-10 nm", "duration": "0.2 ms"}],
     [{"kind": "hold", "duration": "1 ms"}, {"kind": "length_step", "amplitude": "3 nm", "duration": "1 ms"}],
     [{"kind": "ramp", "velocity": "-1 um/s", "duration": "50 ms"}],
-], ids=["tetanus", "release to the floor", "stretch", "ramp"])
+    # x_bar crosses A66's x_bar, where x_ss jumps (theta_dot does) and with it dx_bar/dt: LSODA stalled there
+    # (2 million evaluations) when Eq. 4.23's inversion started elsewhere on that piece (session 11)
+    [{"kind": "hold", "duration": "1 ms"}, {"kind": "length_step", "amplitude": "4 nm", "duration": "0.2 ms",
+                                             "recovery": "40 ms"}],
+    [{"kind": "hold", "duration": "1 ms"}, {"kind": "length_step", "amplitude": "3.99 nm", "duration": "0.2 ms",
+                                             "recovery": "40 ms"}],
+], ids=["tetanus", "release to the floor", "stretch", "ramp", "fast stretch 4 nm", "fast stretch 3.99 nm"])
 def test_compiled_integrator_agrees_with_lsoda(steps):
     """The compiled engine (Dormand-Prince, Rodas5P where stiff) and scipy's LSODA integrate the same
     system: tension agrees within 1e-3 T0 at every sample (measured <= 2e-4), slack events included.
