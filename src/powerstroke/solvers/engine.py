@@ -19,6 +19,9 @@ docs/models.md) and cached on disk per model (``solvers.build``).
   crossing is bisected on the dense output and the step is then redone to that time, so the
   state at the event is a full-accuracy step; the model's ``on_event`` then applies it (and may
   stop the segment with a status of its own) and ``restart`` resumes.
+* **No reference counting** in the hot inner functions (``_jit.njit_no_refcount``: a step, its samples, the
+  dense outputs, the Rosenbrock pieces): numba's atomic increfs of their array arguments were 40% of the
+  engine's time. They allocate nothing: a step's samples (``_sample_step``) go into a block grown before it.
 * **Failures** are returned as a status (too many steps, step size underflow, events without
   end); the runner raises NumericalError. A non-finite error estimate rejects the step, so a
   non-finite state is never accepted.
