@@ -181,3 +181,19 @@ def test_bad_input_is_refused_in_one_line(vary, model, protocol, message):
     with pytest.raises(PowerstrokeError) as err:  # InputError, or ParameterError for a value out of bounds
         simulate_many(protocol, vary=vary, model=model)
     assert message in str(err.value) and "\n" not in str(err.value)
+
+
+def test_a_shared_start_changes_no_number(monkeypatch):
+    """The segments before the first varied step are integrated once per parameter-and-condition case
+    (engine.integrate_start) when each case has at least SHARED_START_RUNS runs: every reading, and the last sample,
+    bit for bit those of the runs that integrate their own start, and each run as simulate runs it."""
+    protocol = Protocol(steps=(Activate(30.0), LengthStep(-4.0, 0.2, 10.0)))
+    vary = {"steps[2].amplitude": np.tile([-5.0, -2.0, -0.5, 1.0, 2.5], 2), "pca": np.repeat([4.5, 5.5], 5)}
+    shared = simulate_many(protocol, vary=vary)
+    monkeypatch.setattr(batch, "SHARED_START_RUNS", 10**9)
+    own = simulate_many(protocol, vary=vary)
+    for name in ("T1", "T2", "t_T2", "tension_before", "final_tension", "peak_tension", "min_tension"):
+        assert np.array_equal(getattr(shared, name), getattr(own, name), equal_nan=True), name
+    for name, values in shared.final.items():
+        assert np.array_equal(values, own.final[name]), name
+    _assert_as_simulate(shared, protocol, vary)

@@ -5,8 +5,10 @@ Each run is integrated by the same compiled ``integrate`` as ``simulate``, segme
 tolerances and from the same start, and read by the same compiled readings (analysis/readings.py), so that a
 run's T1, T2 and final sample are ``simulate``'s to rounding (tests/test_batch.py: within 1e-15 relative; the
 batch divides T1 by the tension before the step after reading it, simulate's reading divides the series).
-What is saved is the Python around each run (the runner's bookkeeping, the result's arrays, the reading), and
-the runs are split between threads, since the compiled calls release the GIL. Only the readings come back, not the time
+What is saved is the Python around each run (the runner's bookkeeping, the result's arrays, the reading), the
+right-hand side at the samples inside a step (the model's light_sample, where it has one), and the segments
+before the first varied step, integrated once per parameter-and-condition case when each case has
+SHARED_START_RUNS runs or more; the runs are split between threads, since the compiled calls release the GIL. Only the readings come back, not the time
 series: ``simulate`` a run of interest to see it.
 
 What it runs: length-controlled protocols (holds, ramps, length steps, length traces; an activation from
@@ -39,6 +41,7 @@ from .run import ATOL, MAX_STEPS, RTOL, _method, _spec, simulate
 from .segments import build_segments
 
 CHUNK = 2048  #: runs per compiled call (memory: the specs of a chunk; progress and threads share chunks)
+SHARED_START_RUNS = 4  #: runs per case from which the segments before the first varied step are integrated once
 _STEP_FIELD = re.compile(r"^steps\[(\d+)\]\.amplitude$")
 
 
@@ -126,8 +129,11 @@ def simulate_many(protocol: Protocol, params: ParameterSet | None = None, *, var
     amplitude_at = {index: q for index, q in zip([segments[q].step_index for q in q_steps], q_steps)}
 
     # The segments before the first varied step are the same for every run of a case: integrated once per case
-    # (engine.integrate_start, the runs' own integration), each run starts where they end.
-    shared = min(amplitude_at[index] for index in step_columns.values()) if step_columns else 0
+    # (engine.integrate_start, the runs' own integration), each run starts where they end. Only where cases are
+    # few against runs (at least 4 runs each on average): the shared starts are integrated one after another here,
+    # the runs side by side in threads.
+    shared = min(amplitude_at[index] for index in step_columns.values()) \
+        if step_columns and SHARED_START_RUNS * len(cases) <= n else 0
     start = _shared_start(eng, cases, shared, sample_dts, (rtol, atol), method, read_row, refusal_row)
     if start is None:  # a shared segment fails: every run integrates it, and is rerun by simulate for its error
         shared = 0
