@@ -115,8 +115,6 @@ def simulate_many(protocol: Protocol, params: ParameterSet | None = None, *, var
     read_row = -1 if m.batch_t2 in (None, "fixed") else rows[m.batch_t2]
     refusal_row = -1 if m.batch_refusal is None else rows[m.batch_refusal]
     refs_of_case = np.array([m.batch_t2_reference(case.c) if read_row >= 0 else np.nan for case in cases])
-    y0_of_case = np.array([case.y0 for case in cases])
-    mode0_of_case = np.array([case.mode0 for case in cases], dtype=np.int64)
     sample_dts = np.array([seg.max_step for seg in segments])
     from ..analysis.transients import T1_MARGIN, T2_AFTER_MS  # the Python readings' own constants
 
@@ -137,14 +135,14 @@ def simulate_many(protocol: Protocol, params: ParameterSet | None = None, *, var
     start = _shared_start(eng, cases, shared, sample_dts, (rtol, atol), method, read_row, refusal_row)
     if start is None:  # a shared segment fails: every run integrates it, and is rerun by simulate for its error
         shared = 0
-        start = y0_of_case, mode0_of_case, np.zeros((len(cases), 4, 1)), np.zeros(len(cases), dtype=np.int64)
+        start = _shared_start(eng, cases, shared, sample_dts, (rtol, atol), method, read_row, refusal_row)
     y_start, mode_start, S0s, n0s = start
     own = n_seg - shared  # segments each run integrates itself
+    case_specs = np.array([case.specs[shared:] for case in cases])  # (cases, own, SPEC_SIZE), once for all chunks
 
     def chunk(lo: int, hi: int) -> None:
         runs = hi - lo
-        specs = np.array([case.specs[shared:] for case in cases])[setting_of_run[lo:hi]] if len(cases) > 1 else \
-            np.broadcast_to(cases[0].specs[shared:], (runs, own, sc.SPEC_SIZE)).copy()
+        specs = case_specs[setting_of_run[lo:hi]]  # a copy: the amplitudes are written into it
         for name, index in step_columns.items():
             specs[:, amplitude_at[index] - shared, sc.AMPLITUDE] = columns[name][lo:hi]
         specs = specs.reshape(runs * own, sc.SPEC_SIZE)

@@ -770,24 +770,37 @@ def _keep(S, n, B, rows):
     return S, n
 
 
-@njit_cached
-def integrate_start(specs, y0, mode0, c, rtol, atol, sample_dts, max_steps, method, read_row, refusal_row):
-    """The segments specs[0], specs[1], ... from (y0, mode0), integrated and kept as integrate_runs integrates and
-    keeps a run's: (S, n, y, mode, status, t_status), S[:, :n] the kept rows (time, tension, row read_row and
-    row refusal_row; ROW_T where one is < 0), the state and mode at the end, OK or the first failure and its
-    time. The start that the runs of a batch share (simulation.batch), integrated once."""
-    rows = np.array([ROW_T, ROW_TENSION, max(read_row, ROW_T), max(refusal_row, ROW_T)], dtype=np.int64)
-    y = y0.copy()
-    mode = mode0.copy()
-    S = np.empty((4, 1024))
-    n = 0
-    for k in range(specs.shape[0]):
+@njit
+def _kept_rows(read_row, refusal_row):
+    """The rows a batch keeps of every sample: time, tension, the T2 reading's and the refusal's (ROW_T for one < 0)."""
+    return np.array([ROW_T, ROW_TENSION, max(read_row, ROW_T), max(refusal_row, ROW_T)], dtype=np.int64)
+
+
+@njit
+def _integrate_kept(specs, first, stop, y, mode, c, rtol, atol, sample_dts, max_steps, method, rows, S, n):
+    """Segments specs[first:stop] from (y, mode), each integrated as the runner integrates it (with light samples)
+    and its samples appended to the kept rows S[:, :n] (_keep): (S, n, y, mode, OK or the first failure, its time,
+    the last segment's block)."""
+    B = np.empty((ROWS, 0))
+    for k in range(first, stop):
         B, y, mode, info, counts, t_info = integrate(specs[k], y, mode, c, rtol, atol, sample_dts[k], max_steps,
                                                      method, np.bool_(True))
         S, n = _keep(S, n, B, rows)
         if info[I_STATUS] != OK:
-            return S, n, y, mode, info[I_STATUS], t_info
-    return S, n, y, mode, np.int64(OK), 0.0
+            return S, n, y, mode, info[I_STATUS], t_info, B
+    return S, n, y, mode, np.int64(OK), 0.0, B
+
+
+@njit_cached
+def integrate_start(specs, y0, mode0, c, rtol, atol, sample_dts, max_steps, method, read_row, refusal_row):
+    """The segments specs[0], specs[1], ... from (y0, mode0), integrated and kept as integrate_runs integrates and
+    keeps a run's: (S, n, y, mode, status, t_status), S[:, :n] the kept rows (_kept_rows), the state and mode at
+    the end, OK or the first failure and its time. The start that the runs of a batch share (simulation.batch),
+    integrated once."""
+    S, n, y, mode, status, t_status, _ = _integrate_kept(specs, 0, specs.shape[0], y0.copy(), mode0.copy(), c, rtol,
+                                                         atol, sample_dts, max_steps, method,
+                                                         _kept_rows(read_row, refusal_row), np.empty((4, 1024)), 0)
+    return S, n, y, mode, status, t_status
 
 
 @njit_cached
@@ -806,27 +819,21 @@ def integrate_runs(first, last, specs, seg_of_run, y0s, modes0, consts, const_of
     by side (compiled without the GIL). S0s[const_of[r]][:, :n0s[const_of[r]]]: the kept rows (time, tension, the
     reading's and the refusal's rows) of segments integrated before y0s[r], shared by the runs of those constants
     (simulation.batch integrates a common start once), or n0s 0."""
-    rows = np.array([ROW_T, ROW_TENSION, max(read_row, ROW_T), max(refusal_row, ROW_T)], dtype=np.int64)
+    rows = _kept_rows(read_row, refusal_row)
     for r in range(first, last):
-        c = consts[const_of[r]]
-        y = y0s[r].copy()
-        mode = modes0[r].copy()
         n = n0s[const_of[r]]
         S = np.empty((4, max(1024, 2 * n)))
         for i in range(4):
             for m in range(n):
                 S[i, m] = S0s[const_of[r], i, m]
-        status[r] = OK
-        for k in range(seg_of_run[r], seg_of_run[r + 1]):
-            B, y, mode, info, counts, t_info = integrate(specs[k], y, mode, c, rtol, atol, sample_dts[k], max_steps,
-                                                         method, np.bool_(True))
-            S, n = _keep(S, n, B, rows)
-            if k == seg_of_run[r + 1] - 1 or info[I_STATUS] != OK:
-                for i in range(ROWS):
-                    last_sample[r, i] = B[i, B.shape[1] - 1]
-            if info[I_STATUS] != OK:
-                status[r], t_status[r] = info[I_STATUS], t_info
-                break
+        S, n, y, mode, status[r], t_info, B = _integrate_kept(specs, seg_of_run[r], seg_of_run[r + 1], y0s[r].copy(),
+                                                              modes0[r].copy(), consts[const_of[r]], rtol, atol,
+                                                              sample_dts, max_steps, method, rows, S, n)
+        if status[r] != OK:
+            t_status[r] = t_info
+        if B.shape[1]:  # the last segment's last sample, or the failed one's
+            for i in range(ROWS):
+                last_sample[r, i] = B[i, B.shape[1] - 1]
         finite = True
         for j in range(N):
             finite = finite and np.isfinite(y[j])
