@@ -1,5 +1,8 @@
 """Helpers shared by the test modules (pytest puts this folder on sys.path)."""
 
+import threading
+from contextlib import contextmanager
+
 import numpy as np
 import pytest
 
@@ -65,3 +68,16 @@ kind = "length_step"
 amplitude = "40 nm"
 duration = "0.2 ms"
 """
+
+
+@contextmanager
+def serving(server):
+    """An explorer server (explore.server.make_server) answering on a thread of its own until the block ends."""
+    thread = threading.Thread(target=server.serve_forever, daemon=True)
+    thread.start()
+    try:
+        yield server
+    finally:
+        server.shutdown()
+        server.server_close()
+        thread.join(timeout=10)

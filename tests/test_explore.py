@@ -7,7 +7,6 @@ import os
 import signal
 import subprocess
 import sys
-import threading
 import urllib.error
 import urllib.request
 
@@ -18,7 +17,7 @@ from powerstroke.cli import main
 from powerstroke.explore import api
 from powerstroke.explore.server import Job, make_server
 
-from helpers import BAD_LENGTH_STEP_TOML
+from helpers import BAD_LENGTH_STEP_TOML, serving
 
 PROTOCOL = {"protocol": {"pca": 4.5, "atp": "5 mM", "temperature": "1 degC"},
             "step": [{"kind": "activate", "duration": "400 ms"},
@@ -27,13 +26,8 @@ PROTOCOL = {"protocol": {"pca": 4.5, "atp": "5 mM", "temperature": "1 degC"},
 
 @pytest.fixture(scope="module")
 def server():
-    s = make_server(port=0)  # the default host: this machine only
-    thread = threading.Thread(target=s.serve_forever, daemon=True)
-    thread.start()
-    yield s
-    s.shutdown()
-    s.server_close()
-    thread.join(timeout=10)
+    with serving(make_server(port=0)) as s:  # the default host: this machine only
+        yield s
 
 
 def _request(server, path, body=None):

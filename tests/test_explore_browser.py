@@ -8,7 +8,6 @@ browser fails them instead.
 
 import os
 import shutil
-import threading
 import time
 from pathlib import Path
 
@@ -17,7 +16,7 @@ import pytest
 
 from powerstroke.cli import main
 
-from helpers import BAD_LENGTH_STEP_TOML
+from helpers import BAD_LENGTH_STEP_TOML, serving
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 DRIVER = shutil.which("chromedriver")
@@ -47,13 +46,8 @@ def server():
     from powerstroke.explore.server import make_server, warm_up
 
     warm_up()
-    s = make_server(port=0)
-    thread = threading.Thread(target=s.serve_forever, daemon=True)
-    thread.start()
-    yield s
-    s.shutdown()
-    s.server_close()
-    thread.join(timeout=10)
+    with serving(make_server(port=0)) as s:
+        yield s
 
 
 @pytest.fixture(scope="module")
