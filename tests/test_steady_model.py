@@ -154,9 +154,11 @@ def test_x_and_slope_is_x_ss_and_dx_ss_bit_for_bit():
 
 
 def test_steady_velocity_inverts_eq_4_23_on_every_piece():
-    """v*(x_bar) from the rational start and Newton: x_ss(v*(x)) = x to the iteration's 1e-12 nm (its stopping
-    test), and theta' = dtheta/dv / (dx_ss/dv) at v*, on the shortening branch, the A66 piece and the stretch piece
-    (from x_bar_0 to just below the peak, where dx_ss/dv falls to 0 and theta' grows without bound)."""
+    """v*(x_bar) (closed form below x_bar_0, Newton above): x_ss(v*(x)) = x to the iteration's own stopping test,
+    |x_ss - x| < 1e-12 nm, and theta' = (dtheta/dv) / (dx_ss/dv) at v* exactly as written there, on the shortening
+    branch, the A66 piece and the stretch piece (from x_bar_0 to just below the peak, where dx_ss/dv falls to 0
+    and theta' grows without bound). The 2e-4 nm just below A66's x_bar, where x_ss jumps and Newton ends on its
+    bracket instead, hold no test point."""
     from powerstroke.model.mechanics import dtheta_ss, dx_ss, x_ss
     from powerstroke.model.transient import build_constants, steady_velocity
 
@@ -165,5 +167,5 @@ def test_steady_velocity_inverts_eq_4_23_on_every_piece():
     for xb in np.concatenate([np.linspace(0.05, c.x_0, 50, endpoint=False), np.linspace(c.x_0, c.x_a66, 50),
                               np.linspace(c.x_a66, c.x_peak - 1e-3, 100)]):
         v, slope = inverse(float(xb), c)
-        assert abs(x(v, c) - xb) <= 1e-12 * 1.01
-        assert slope == pytest.approx(dth(v, c) / dx(v, c), rel=1e-9)
+        assert abs(x(v, c) - xb) < 1e-12
+        assert slope == dth(v, c) / max(dx(v, c), 1e-12)
