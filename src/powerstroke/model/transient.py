@@ -98,6 +98,13 @@ class Constants(NamedTuple):
     k: float  #: elastic stiffness at this temperature [pN/nm]
     T0: float  #: reference isometric tension [pN]
     gate_0: float  #: exp(A90 A91), Eq. 5.5's gate of G at v_a = 0 (isometric phases skip the exponential)
+    # reciprocals, so that an evaluation multiplies where it would divide (a division's latency is that of
+    # three or four multiplications, and an evaluation is a chain of them: the integrator waits for each)
+    inv_x_scale: float  #: 1 / x_scale
+    inv_sc1: float  #: 1 / sc1
+    inv_A44: float  #: 1 / A44 [nm/rad]
+    inv_K: float  #: A41 l mean(cos) k_ref / A42_0 [1/nm]: Eq. 4.23's root sqrt(A41^2 - theta_dot^2) per nm of x_bar in shortening
+    inv_den: float  #: 1 / (A41 l mean(cos) k_ref), Eq. 4.23's denominator [1/(pN rad/ms)]
 
 
 # --- the steady curve of the reference model (its equations: model/mechanics.py, model/rates.py) ---
@@ -115,11 +122,12 @@ def steady_velocity(x, c):
         v = c.v_peak + (x - c.x_peak) * YIELD_SLOPE
         return v, dtheta_ss(v, c) * YIELD_SLOPE
     if x < c.x_0:
-        # Shortening branch: A42 = A42_0 and theta = A43 + A44 v, so Eq. 4.23 inverts in closed form.
-        K = c.A42_0 / (c.A41 * c.l_cos * c.k_ref)
-        th = math.sqrt(max(c.A41 * c.A41 - (x / K) ** 2, 0.0))
-        v = (th - c.A43) / c.A44
-        return v, c.A44 / max(dx_ss(v, c), 1e-12)
+        # Shortening branch: A42 = A42_0 and theta = A43 + A44 v, so Eq. 4.23, x = K sqrt(A41^2 - theta^2) with
+        # K = A42_0 / (A41 l cos k_ref), inverts in closed form, and so does its slope: dx/dtheta = -K theta / root,
+        # theta' = -root / (K theta) (theta >= A43 > 0 here). (The same theta' as dtheta_ss / dx_ss at v, to rounding.)
+        root = x * c.inv_K
+        th = math.sqrt(max(c.A41 * c.A41 - root * root, 0.0))
+        return (th - c.A43) * c.inv_A44, -root * c.inv_K / th
     if x < c.x_a66:
         # the secant start (2-3 iterations on this short piece). The rational start below moved v here by 5e-14,
         # and that made scipy's LSODA stall at the jump of x_ss at A66 (theta_dot jumps there) in +4 nm steps
@@ -230,23 +238,26 @@ def derivatives(x, N, v_a, c) -> Rates:
 def derivatives_at(x, N, v_a, c, n_scale) -> Rates:
     """``derivatives`` with the calcium and ATP scale of F/(F + G) (Eq. 4.8 relative to the reference, c.n_scale
     at constant conditions) as an argument: a model whose [Ca2+] varies in time passes its own at each instant."""
-    a, s = c.x_scale, c.sc1
-    x_ref = x / a
+    s = c.sc1
+    x_ref = x * c.inv_x_scale
     v_ref, dth_ref = steady_velocity(x_ref, c)
     th_ref = theta_ss(v_ref, c) if x_ref > 0.0 else c.A41
-    phi_value = phi(x_ref, th_ref, v_a / s, c)  # reference-model units
+    v_a_ref = v_a * c.inv_sc1
+    phi_value = phi(x_ref, th_ref, v_a_ref, c)  # reference-model units
     D = 1.0 - phi_value * dth_ref
     clipped = D < D_MIN
     D = max(D, D_MIN)
     x_dot = (v_a - s * v_ref) / D
     theta_dot = s * th_ref
-    theta_ddot = s * dth_ref / a * x_dot
     F_ref, G_ref = reference_F_G(v_ref, c)
-    n = F_ref / (F_ref + G_ref) * n_scale if F_ref + G_ref > 0.0 else 0.0
     G_steady = s * G_ref * c.g_scale
-    F = G_steady * n / (1.0 - n)
-    bracket = theta_ddot * (theta_dot - s * c.A43) * BRACKET_UNIT / (s * s)
-    gate = math.exp(min(c.A90 * (c.A91 - v_a * v_a / (s * s)), 700.0)) if v_a != 0.0 else c.gate_0
+    # F = G_steady n / (1 - n) with n = F_ref / (F_ref + G_ref) n_scale (Eqs. 4.4, 4.8), in one division
+    bound = F_ref * n_scale
+    F = G_steady * bound / (F_ref + G_ref - bound) if F_ref + G_ref > 0.0 else 0.0
+    # Eq. 5.5's bracket theta_ddot (theta_dot - theta_dot_0) in reference units: theta_ddot = s theta' x_dot / a,
+    # and the bracket's two factors are each s times their reference value
+    bracket = dth_ref * c.inv_x_scale * x_dot * (th_ref - c.A43) * BRACKET_UNIT
+    gate = math.exp(min(c.A90 * (c.A91 - v_a_ref * v_a_ref), 700.0)) if v_a != 0.0 else c.gate_0
     G = G_steady / (1.0 + gate * bracket * bracket)
     N_dot = F * (c.Z - N) - G * N
     return Rates(x_dot, N_dot, theta_dot, F, G, D, clipped)
@@ -339,6 +350,9 @@ def _constants(p: ParameterSet, **conditions) -> Constants:
         v_low=(iso.A41 - iso.A43) / iso.A44, T0=p.T0, x_0=0.0, x_a66=0.0, v_peak=0.0, x_peak=0.0,
         gate_0=math.exp(min(p.A90 * (p.A91 - 0.0), 700.0)), **conditions,  # as derivatives_at writes it at v_a = 0
     )
+    den = iso.A41 * iso.l_cos * p.k
+    base.update(inv_x_scale=1.0 / base["x_scale"], inv_sc1=1.0 / base["sc1"], inv_A44=1.0 / iso.A44,
+                inv_K=den / iso.A42_0, inv_den=1.0 / den)
     return Constants(**{name: base[name] if name in base else getattr(p, name) for name in Constants._fields})
 
 
