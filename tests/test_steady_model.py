@@ -144,45 +144,33 @@ EPS = np.finfo(float).eps
 
 
 def _slope_condition(v, c):
-    """The condition number of dx_ss (Eq. 4.23's slope, a difference of two terms): (|t1| + |t2|) / |t1 - t2| with
-    t1 = A42' root, t2 = A42 theta theta' / root, plus that of root = sqrt(A41^2 - theta^2) itself,
-    A41^2 / (A41^2 - theta^2). Rounding errors (a few eps of each operation) are amplified by it, so two roundings
-    of the same formula agree to a few eps times it; it grows without bound at the peak of x_ss, where dx_ss falls
-    to 0, and at x_bar -> 0, where theta_dot -> A41."""
-    from powerstroke.model.mechanics import dpeak_torque, dtheta_ss, peak_torque, theta_ss
+    """The condition number of dx_ss (Eq. 4.23's slope) in the two forms compared: as written (mechanics.dx_ss), a
+    difference of t1 = A42' root and t2 = A42 theta theta' / root, and as steady_velocity's Newton iteration takes
+    it from Eq. 4.41's cleared form, (P' - x_ss A64) / Q with P' = A42_0 (A63 root - (A63 v + 1) theta theta' / root)
+    / den; each is (sum of the |terms|) / |their sum|. To them is added that of root = sqrt(A41^2 - theta^2),
+    A41^2 / (A41^2 - theta^2). Rounding errors (a few eps of each operation) are amplified by these, so two roundings
+    agree to a few eps times their sum; it grows without bound at the peak of x_ss, where dx_ss falls to 0, and at
+    x_bar -> 0, where theta_dot -> A41."""
+    from powerstroke.model.mechanics import dpeak_torque, dtheta_ss, peak_torque, theta_ss, x_ss
 
-    th = _python(theta_ss)(v, c)
+    th, dth = _python(theta_ss)(v, c), _python(dtheta_ss)(v, c)
     root = np.sqrt(max(c.A41 ** 2 - th ** 2, 1e-300))
     t1 = _python(dpeak_torque)(v, c) * root
-    t2 = _python(peak_torque)(v, c) * th * _python(dtheta_ss)(v, c) / root
-    return (abs(t1) + abs(t2)) / abs(t1 - t2) + c.A41 ** 2 / max(c.A41 ** 2 - th ** 2, 1e-300)
-
-
-def test_x_and_slope_is_x_ss_and_dx_ss_to_rounding():
-    """The Newton iteration takes both from one theta, root and A42 (mechanics.x_and_slope), with the divisions by
-    constants made multiplications by reciprocals. Its results must be the two functions' as written to rounding:
-    x within 8 eps relative (about ten operations, each rounded once, in either), the slope within 8 eps times its
-    condition number (a difference of two terms, each rounded about ten times)."""
-    from powerstroke.model.mechanics import dx_ss, x_and_slope, x_ss
-    from powerstroke.model.transient import build_constants
-
-    c = build_constants(THESIS)
-    fused, x, dx = _python(x_and_slope), _python(x_ss), _python(dx_ss)
-    for v in np.concatenate([np.linspace(-2.2, 0.0, 200), np.linspace(0.0, c.A66, 200),
-                             np.linspace(c.A66, c.v_peak, 400), [c.v_low, c.v_peak, 30.0]]):
-        v = float(v)
-        x_fast, d_fast = fused(v, c)
-        assert abs(x_fast - x(v, c)) <= 8 * EPS * abs(x(v, c)), v
-        assert abs(d_fast - dx(v, c)) <= 8 * EPS * _slope_condition(v, c) * abs(dx(v, c)) + 1e-300, v
+    t2 = _python(peak_torque)(v, c) * th * dth / root
+    scale = c.A42_0 * c.inv_den
+    p1, p2, p3 = scale * c.A63 * root, scale * (c.A63 * v + 1.0) * th * dth / root, _python(x_ss)(v, c) * c.A64
+    written = (abs(t1) + abs(t2)) / abs(t1 - t2)
+    cleared = (abs(p1) + abs(p2) + abs(p3)) / abs(p1 - p2 - p3) if v > 0.0 else 0.0
+    return written + cleared + c.A41 ** 2 / max(c.A41 ** 2 - th ** 2, 1e-300)
 
 
 def test_steady_velocity_inverts_eq_4_23_on_every_piece():
     """v*(x_bar) (closed form below x_bar_0, Newton above): x_ss(v*(x)) = x to the iteration's own stopping test,
     |x_ss - x| < 1e-12 nm, and theta' = (dtheta/dv) / (dx_ss/dv) at v* as written there to rounding (16 eps times
-    the slope's condition number: the closed form of the shortening branch and x_and_slope round differently), on
-    the shortening branch, the A66 piece and the stretch piece (from x_bar_0 to just below the peak, where dx_ss/dv
-    falls to 0 and theta' grows without bound). The 2e-4 nm just below A66's x_bar, where x_ss jumps and Newton ends
-    on its bracket instead, hold no test point."""
+    the slope's condition number: the closed form of the shortening branch and the Newton iteration's slope, from
+    Eq. 4.41's cleared form, round differently), on the shortening branch, the A66 piece and the stretch piece
+    (from x_bar_0 to just below the peak, where dx_ss/dv falls to 0 and theta' grows without bound). The 2e-4 nm
+    just below A66's x_bar, where x_ss jumps and Newton ends on its bracket instead, hold no test point."""
     from powerstroke.model.mechanics import dtheta_ss, dx_ss, x_ss
     from powerstroke.model.transient import build_constants, steady_velocity
 

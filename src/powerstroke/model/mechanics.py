@@ -17,7 +17,7 @@ from .._jit import njit
 from ..parameters import ParameterSet
 from .isometric import head_power
 
-__all__ = ["theta_ss", "peak_torque", "x_ss", "dx_ss", "x_and_slope", "head_power", "tension"]
+__all__ = ["theta_ss", "peak_torque", "x_ss", "dx_ss", "head_power", "tension"]
 
 
 @njit
@@ -69,24 +69,6 @@ def dx_ss(v, c):
     th = theta_ss(v, c)
     root = math.sqrt(max(c.A41 * c.A41 - th * th, 1e-300))
     return (dpeak_torque(v, c) * root - peak_torque(v, c) * th * dtheta_ss(v, c) / root) / (c.A41 * c.l_cos * c.k_ref)
-
-
-@njit
-def x_and_slope(v, c):
-    """(x_ss(v, c), dx_ss(v, c)) from one theta, root and A42, for the Newton iteration that inverts Eq. 4.23
-    (model.transient): the two as written above, with the common factors computed once and the divisions by
-    constants made multiplications by their reciprocals (equal to them to rounding; tested)."""
-    th = theta_ss(v, c)
-    s2 = c.A41 * c.A41 - th * th
-    root_d = math.sqrt(max(s2, 1e-300))
-    root = root_d if s2 >= 1e-300 else math.sqrt(max(s2, 0.0))
-    if v <= 0.0:
-        A42, dA42 = c.A42_0, 0.0
-    else:
-        q = 1.0 / (c.A64 * v + 1.0)  # Eq. 4.41's denominator, once for A42 and its slope
-        A42 = c.A42_0 * (c.A63 * v + 1.0) * q
-        dA42 = c.A42_0 * (c.A63 - c.A64) * q * q
-    return A42 * root * c.inv_den, (dA42 * root_d - A42 * th * dtheta_ss(v, c) / root_d) * c.inv_den
 
 
 def tension(N_s, x_bar, p: ParameterSet):

@@ -34,7 +34,7 @@ from ..errors import InputError
 from ..parameters import ParameterSet
 from .activation import condition_scales, overlap_bridges
 from .isometric import isometric_constants
-from .mechanics import dtheta_ss, dx_ss, theta_ss, x_and_slope, x_ss
+from .mechanics import dtheta_ss, dx_ss, theta_ss, x_ss
 from .rates import reference_F_G
 
 D_MIN = 0.05  #: lower bound of 1 - phi theta' (regularisation, see module docstring)
@@ -128,47 +128,41 @@ def steady_velocity(x, c):
         root = x * c.inv_K
         th = math.sqrt(max(c.A41 * c.A41 - root * root, 0.0))
         return (th - c.A43) * c.inv_A44, -root * c.inv_K / th
+    # Newton on Eq. 4.23 with Eq. 4.41's rational factor cleared: F(v) = P(v) - x Q(v) = 0, where x_ss = P / Q,
+    # P = A42_0 (A63 v + 1) root / den, Q = A64 v + 1 and root = sqrt(A41^2 - theta_dot^2). F is nearly linear
+    # in v (root varies by under 0.3 % on both pieces), so from the root of F with root = A41 held, Newton needs
+    # 2 iterations on the A66 piece and mostly 1 on the stretch piece (a secant start and Newton on x_ss - x took
+    # 3 and 1-3 after a start of its own). Safeguarded by bisection inside the piece's bracket.
     if x < c.x_a66:
-        # the secant start (2-3 iterations on this short piece). The rational start below moved v here by 5e-14,
-        # and that made scipy's LSODA stall at the jump of x_ss at A66 (theta_dot jumps there) in +4 nm steps
         lo, hi = 0.0, c.A66
-        v = lo + (hi - lo) * (x - c.x_0) / (c.x_a66 - c.x_0)
     else:
         lo, hi = c.A66, c.v_peak
-        v = _rational_start(x, lo, hi, c)
+    K = c.A42_0 * c.A41 * c.inv_den  # P at root = A41, per (A63 v + 1)
+    den = x * c.A64 - K * c.A63
+    v = (K - x) / den if den != 0.0 else 0.5 * (lo + hi)
+    if not lo < v < hi:
+        v = 0.5 * (lo + hi)
+    scale = c.A42_0 * c.inv_den
     for _ in range(60):
-        x_v, d = x_and_slope(v, c)  # the slope at the v returned is the one theta' needs
-        f = x_v - x
-        if abs(f) < 1e-12 or hi - lo < 1e-13:
-            return v, dtheta_ss(v, c) / max(d, 1e-12)
-        if f > 0.0:
+        th = theta_ss(v, c)
+        dth = dtheta_ss(v, c)
+        root = math.sqrt(max(c.A41 * c.A41 - th * th, 1e-300))
+        a = c.A63 * v + 1.0
+        Q = c.A64 * v + 1.0
+        P = scale * a * root
+        dP = scale * (c.A63 * root - a * th * dth / root)
+        F = P - x * Q
+        if abs(F) < 5e-13 * Q or hi - lo < 1e-13:  # |x_ss(v) - x| < 5e-13 nm, well inside the 1e-12 tested
+            inv_Q = 1.0 / Q
+            return v, dth / max((dP - P * inv_Q * c.A64) * inv_Q, 1e-12)  # dx_ss = (P' - x_ss A64) / Q
+        if F > 0.0:
             hi = v
         else:
             lo = v
-        step = v - f / d if d > 0.0 else 0.5 * (lo + hi)
+        dF = dP - x * c.A64
+        step = v - F / dF if dF > 0.0 else 0.5 * (lo + hi)
         v = step if lo < step < hi else 0.5 * (lo + hi)
     return v, dtheta_ss(v, c) / max(dx_ss(v, c), 1e-12)
-
-
-@njit
-def _rational_start(x, lo, hi, c):
-    """A start for steady_velocity's Newton iteration on the stretch piece (lo < v < hi): Eq. 4.23,
-    x = K (A63 v + 1)/(A64 v + 1) R(v) with R = sqrt(A41^2 - theta_dot^2)/A41 and K = A42_0/(l cos k_ref),
-    solved for v with R held at its value one guess back (from R = 1), twice. The rational factor A42 of
-    Eq. 4.41 is what makes x rise steeply at small stretch rates (x is within 1.2 nm of its peak at
-    0.04 v_peak), so a start linear in x needed 8-9 iterations there and this one 0-2. Inside [lo, hi]; the
-    linear start where the rational one has no solution (other parameter sets)."""
-    K = c.A42_0 / (c.l_cos * c.k_ref)
-    R = 1.0
-    v = lo
-    for _ in range(2):
-        den = x * c.A64 - K * c.A63 * R
-        v = (K * R - x) / den if den != 0.0 else math.nan
-        if not lo <= v <= hi:
-            return lo + (hi - lo) * (x - c.x_a66) / (c.x_peak - c.x_a66)
-        th = theta_ss(v, c)
-        R = math.sqrt(max(c.A41 * c.A41 - th * th, 0.0)) / c.A41
-    return v
 
 
 # --- phi, Eqs. 5.9-5.10 ---------------------------------------------------------------
