@@ -182,3 +182,18 @@ def test_steady_velocity_inverts_eq_4_23_on_every_piece():
         assert abs(x(v, c) - xb) < 1e-12
         expected = dth(v, c) / max(dx(v, c), 1e-12)
         assert abs(slope - expected) <= 16 * EPS * _slope_condition(v, c) * abs(expected), xb
+
+
+def test_the_isometric_state_takes_the_shortening_side_of_the_kink():
+    """At x_bar_0 exactly (every isometric hold), v* = 0 and theta' is the shortening side's, -root / (K theta_dot)
+    with theta_dot = A43 (Eq. 4.25 at v = 0) and root = sqrt(A41^2 - A43^2): Eq. 4.41's A42 is A42_0 there with slope
+    0 (its slope jumps to A42_0 (A63 - A64) just above). To rounding (64 eps: a closed form against Newton's slope);
+    the other side's theta' differs by a factor of about 370."""
+    from powerstroke.model.transient import build_constants, steady_velocity
+
+    c = build_constants(THESIS)
+    v, slope = _python(steady_velocity)(c.x_0, c)
+    root = np.sqrt(c.A41 ** 2 - c.A43 ** 2)
+    K = c.A42_0 / (c.A41 * c.l_cos * c.k_ref)
+    assert v == 0.0
+    assert slope == pytest.approx(-root / (K * c.A43), rel=64 * EPS)

@@ -130,37 +130,43 @@ def steady_velocity(x, c):
         return (th - c.A43) * c.inv_A44, -root * c.inv_K / th
     # Newton on Eq. 4.23 with Eq. 4.41's rational factor cleared: F(v) = P(v) - x Q(v) = 0, where x_ss = P / Q,
     # P = A42_0 (A63 v + 1) root / den, Q = A64 v + 1 and root = sqrt(A41^2 - theta_dot^2). F is nearly linear
-    # in v (root varies by under 0.3 % on both pieces), so from the root of F with root = A41 held, Newton needs
-    # 2 iterations on the A66 piece and mostly 1 on the stretch piece (a secant start and Newton on x_ss - x took
-    # 3 and 1-3 after a start of its own). Safeguarded by bisection inside the piece's bracket.
+    # in v (root varies by under 0.3 % on both pieces), so from the root of F with root held at its value where
+    # the piece begins, Newton needs 1-2 iterations (a secant start and Newton on x_ss - x took 3 on the A66 piece,
+    # and 1-3 beyond it after a start of its own). Safeguarded by bisection inside the piece's bracket.
+    scale = c.A42_0 * c.inv_den
     if x < c.x_a66:
         lo, hi = 0.0, c.A66
+        K = c.x_0  # P / (A63 v + 1) at v = 0, theta_dot = A43: exact at x_bar_0, where recoveries end
     else:
         lo, hi = c.A66, c.v_peak
-    K = c.A42_0 * c.A41 * c.inv_den  # P at root = A41, per (A63 v + 1)
+        K = scale * c.A41  # ... at v = A66, theta_dot = 0 (Eq. 4.42)
     den = x * c.A64 - K * c.A63
     v = (K - x) / den if den != 0.0 else 0.5 * (lo + hi)
-    if not lo < v < hi:
+    if not lo <= v < hi:  # (v = lo exactly at x_bar_0, the isometric state)
         v = 0.5 * (lo + hi)
-    scale = c.A42_0 * c.inv_den
     for _ in range(60):
         th = theta_ss(v, c)
         dth = dtheta_ss(v, c)
-        root = math.sqrt(max(c.A41 * c.A41 - th * th, 1e-300))
+        s2 = max(c.A41 * c.A41 - th * th, 1e-300)
+        root = math.sqrt(s2)
         a = c.A63 * v + 1.0
         Q = c.A64 * v + 1.0
         P = scale * a * root
-        dP = scale * (c.A63 * root - a * th * dth / root)
+        # at v = 0 exactly (x_bar_0) Eq. 4.41's A42 is A42_0 with slope 0 (mechanics.dpeak_torque): the isometric
+        # state takes the shortening side's theta', as the closed form below x_bar_0 gives it
+        A63 = c.A63 if v > 0.0 else 0.0
+        A64 = c.A64 if v > 0.0 else 0.0
+        root_dP = scale * (A63 * s2 - a * th * dth)  # root P' (so that an iteration divides once)
         F = P - x * Q
         if abs(F) < 5e-13 * Q or hi - lo < 1e-13:  # |x_ss(v) - x| < 5e-13 nm, well inside the 1e-12 tested
             inv_Q = 1.0 / Q
-            return v, dth / max((dP - P * inv_Q * c.A64) * inv_Q, 1e-12)  # dx_ss = (P' - x_ss A64) / Q
+            return v, dth / max((root_dP / root - P * inv_Q * A64) * inv_Q, 1e-12)  # dx_ss = (P' - x_ss A64) / Q
         if F > 0.0:
             hi = v
         else:
             lo = v
-        dF = dP - x * c.A64
-        step = v - F / dF if dF > 0.0 else 0.5 * (lo + hi)
+        root_dF = root_dP - x * A64 * root  # root F'
+        step = v - F * root / root_dF if root_dF > 0.0 else 0.5 * (lo + hi)
         v = step if lo < step < hi else 0.5 * (lo + hi)
     return v, dtheta_ss(v, c) / max(dx_ss(v, c), 1e-12)
 
