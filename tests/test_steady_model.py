@@ -170,7 +170,7 @@ def test_steady_velocity_inverts_eq_4_23_on_every_piece():
     the slope's condition number: the closed form of the shortening branch and the Newton iteration's slope, from
     Eq. 4.41's cleared form, round differently), on the shortening branch, the A66 piece and the stretch piece
     (from x_bar_0 to just below the peak, where dx_ss/dv falls to 0 and theta' grows without bound). The 2e-4 nm
-    just below A66's x_bar, where x_ss jumps and Newton ends on its bracket instead, hold no test point."""
+    just below A66's x_bar, where x_ss jumps and no v inverts it, are tested below."""
     from powerstroke.model.mechanics import dtheta_ss, dx_ss, x_ss
     from powerstroke.model.transient import build_constants, steady_velocity
 
@@ -197,3 +197,22 @@ def test_the_isometric_state_takes_the_shortening_side_of_the_kink():
     K = c.A42_0 / (c.A41 * c.l_cos * c.k_ref)
     assert v == 0.0
     assert slope == pytest.approx(-root / (K * c.A43), rel=64 * EPS)
+
+
+def test_a66_gap_keeps_the_end_of_the_a66_piece():
+    """x_ss jumps at A66 (theta_dot does, Eqs. 4.25/4.42), so the x_bar between the A66 piece's end and A66's x_bar
+    (2e-4 nm with the thesis's constants) has no steady velocity. There v* is the A66 piece's end, A66 - 1e-13 nm/ms
+    (where the bisection that served the gap before ended), with theta' the piece's there as written (dtheta_ss /
+    dx_ss, exactly: the same formula at the same v). Both edges are landmarks: x_ss(A66 - 1e-13) and x_ss(A66)."""
+    from powerstroke.model.mechanics import dtheta_ss, dx_ss, x_ss
+    from powerstroke.model.transient import GAP_BELOW_A66, build_constants, steady_velocity
+
+    c = build_constants(THESIS)
+    inverse, x, dx, dth = _python(steady_velocity), _python(x_ss), _python(dx_ss), _python(dtheta_ss)
+    v_end = c.A66 - GAP_BELOW_A66
+    assert c.x_gap == x(v_end, c) and c.x_a66 == x(c.A66, c)
+    assert 1e-4 < c.x_a66 - c.x_gap < 3e-4
+    for xb in np.linspace(c.x_gap, c.x_a66, 20, endpoint=False):
+        assert inverse(float(xb), c) == (v_end, dth(v_end, c) / max(dx(v_end, c), 1e-12))
+    v_above, _ = inverse(c.x_a66, c)  # the stretch piece begins at A66's x_bar itself
+    assert v_above == pytest.approx(c.A66, abs=1e-12)

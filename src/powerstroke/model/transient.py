@@ -40,6 +40,9 @@ from .rates import reference_F_G
 D_MIN = 0.05  #: lower bound of 1 - phi theta' (regularisation, see module docstring)
 PHI_BLEND = 0.02  #: width over which phi's branches are blended [nm] (regularisation)
 YIELD_SLOPE = 50.0  #: dv*/dx_bar above the highest steady extension [1/ms] (regularisation)
+#: [nm/ms] how far below A66 the v* of A66's gap lies: where Newton's bisection on the A66 piece ended (its bracket
+#: below 1e-13), so that theta_dot and theta' there are the A66 piece's (Eq. 4.25), not the jump's other side
+GAP_BELOW_A66 = 1e-13
 BRACKET_UNIT = 1.0  #: Eq. 5.5's bracket in the thesis's working units, rad/ms^2 * rad/ms (see record)
 
 
@@ -88,6 +91,9 @@ class Constants(NamedTuple):
     v_low: float  #: steady velocity where x_bar = 0 (theta_dot = A41) [nm/ms]
     x_0: float  #: isometric x_bar of the reference model [nm]
     x_a66: float  #: steady x_bar at A66 [nm]
+    x_gap: float  #: x_bar where the A66 piece ends, at v -> A66 from below (x_ss jumps from it to x_a66) [nm]
+    v_gap: float  #: the v* of x_bar in that gap: A66 from below, where Newton's bracket on the A66 piece ends [nm/ms]
+    slope_gap: float  #: theta' there (the A66 piece's slope at its end) [rad/nm]
     v_peak: float  #: stretch rate of the highest steady x_bar [nm/ms]
     x_peak: float  #: highest steady x_bar [nm]
     Z: float  #: bridges in the overlap
@@ -135,6 +141,11 @@ def steady_velocity(x, c):
     # and 1-3 beyond it after a start of its own). Safeguarded by bisection inside the piece's bracket.
     scale = c.A42_0 * c.inv_den
     if x < c.x_a66:
+        if x >= c.x_gap:
+            # A66's gap (2e-4 nm with the thesis's constants): no steady state has this x_bar, since x_ss jumps over
+            # it at A66. v* stays at the A66 piece's end, where a search of that piece ends (it bisected there for
+            # some 40 iterations at every evaluation: a fifth of a stretch's evaluations cross the gap)
+            return c.v_gap, c.slope_gap
         lo, hi = 0.0, c.A66
         K = c.x_0  # P / (A63 v + 1) at v = 0, theta_dot = A43: exact at x_bar_0, where recoveries end
     else:
@@ -326,8 +337,8 @@ def build_constants(p: ParameterSet, pca=4.5, atp_mM=5.0, sarcomere_length_um=2.
     n_scale, g_scale = condition_scales(pca, atp_mM, p)
     c = _constants(p, Z=float(overlap_bridges(sarcomere_length_um * 1e3, p)), n_scale=n_scale, g_scale=g_scale,
                    sc1=sc1, x_scale=x_scale, k=p.k * k_factor)
-    x_0, x_a66, v_peak, x_peak, max_fraction = _steady_landmarks(c)
-    c = c._replace(x_0=x_0, x_a66=x_a66, v_peak=v_peak, x_peak=x_peak)
+    x_0, x_a66, v_peak, x_peak, max_fraction, x_gap, v_gap, slope_gap = _steady_landmarks(c)
+    c = c._replace(x_0=x_0, x_a66=x_a66, v_peak=v_peak, x_peak=x_peak, x_gap=x_gap, v_gap=v_gap, slope_gap=slope_gap)
     if n_scale * max(max_fraction, 0.0) >= 1.0:
         raise InputError("these conditions ask for more strongly bound bridges than the overlap holds")
     return c
@@ -347,7 +358,8 @@ def _constants(p: ParameterSet, **conditions) -> Constants:
     iso = isometric_constants(p)
     base = dict(
         l_cos=iso.l_cos, k_ref=p.k, A41=iso.A41, A42_0=iso.A42_0, A43=iso.A43, A44=iso.A44,
-        v_low=(iso.A41 - iso.A43) / iso.A44, T0=p.T0, x_0=0.0, x_a66=0.0, v_peak=0.0, x_peak=0.0,
+        v_low=(iso.A41 - iso.A43) / iso.A44, T0=p.T0, x_0=0.0, x_a66=0.0, v_peak=0.0, x_peak=0.0, x_gap=0.0,
+        v_gap=0.0, slope_gap=0.0,
         gate_0=math.exp(min(p.A90 * (p.A91 - 0.0), 700.0)), **conditions,  # as derivatives_at writes it at v_a = 0
     )
     den = iso.A41 * iso.l_cos * p.k
@@ -358,12 +370,15 @@ def _constants(p: ParameterSet, **conditions) -> Constants:
 
 @njit_cached
 def _steady_landmarks(c: Constants):
-    """x_bar_0, the x_bar of A66, the peak stretch rate, the highest x_bar, and the largest
-    F / (F + G) of the reference model. The one compiled function build_constants calls: every
-    function called from Python is a disk-cached entry point, so that a new process only loads
-    machine code (an inner ``njit`` function called from Python is compiled in every process)."""
+    """x_bar_0, the x_bar of A66, the peak stretch rate, the highest x_bar, the largest F / (F + G) of the reference
+    model, and A66's gap: the x_bar where the A66 piece ends (v -> A66 from below; x_ss jumps from it to A66's x_bar,
+    as theta_dot does, Eqs. 4.25/4.42), the v* steady_velocity gives inside the gap and its theta'. The one compiled
+    function build_constants calls: every function called from Python is a disk-cached entry point, so that a new
+    process only loads machine code (an inner ``njit`` function called from Python is compiled in every process)."""
     v_peak = _peak_stretch_rate(c)
-    return x_ss(0.0, c), x_ss(c.A66, c), v_peak, x_ss(v_peak, c), _max_reference_fraction(c, v_peak)
+    v_gap = c.A66 - GAP_BELOW_A66
+    return (x_ss(0.0, c), x_ss(c.A66, c), v_peak, x_ss(v_peak, c), _max_reference_fraction(c, v_peak), x_ss(v_gap, c),
+            v_gap, dtheta_ss(v_gap, c) / max(dx_ss(v_gap, c), 1e-12))
 
 
 @njit
