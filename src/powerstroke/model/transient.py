@@ -29,7 +29,7 @@ import math
 from functools import lru_cache
 from typing import NamedTuple
 
-from .._jit import njit, njit_cached, python_function
+from .._jit import njit, njit_cached, njit_inline, python_function
 from ..errors import InputError
 from ..parameters import ParameterSet
 from .activation import condition_scales, overlap_bridges
@@ -115,7 +115,7 @@ class Constants(NamedTuple):
 
 # --- the steady curve of the reference model (its equations: model/mechanics.py, model/rates.py) ---
 
-@njit
+@njit_inline
 def steady_velocity(x, c):
     """v*(x_bar) of the reference model and theta' = d theta_dot / d x_bar at it.
 
@@ -245,7 +245,7 @@ def derivatives(x, N, v_a, c) -> Rates:
     return derivatives_at(x, N, v_a, c, c.n_scale)
 
 
-@njit
+@njit_inline
 def derivatives_at(x, N, v_a, c, n_scale) -> Rates:
     """``derivatives`` with the calcium and ATP scale of F/(F + G) (Eq. 4.8 relative to the reference, c.n_scale
     at constant conditions) as an argument: a model whose [Ca2+] varies in time passes its own at each instant."""
