@@ -139,7 +139,10 @@ def njit_inline(fn):
     """``njit``, and inlined by numba itself into every compiled caller (``inline="always"``): for a model's
     hot kernel hooks (rhs, events, record), which LLVM left as calls. Measured on the thesis model: the
     engine 10-15% faster than with ``njit`` (a 500 ms hold sampled every 0.05 ms: 2.46 against 2.88 ms,
-    and faster than the engine written for it alone), the same numbers bit for bit, 4 s more compilation."""
+    and faster than the engine written for it alone), the same numbers bit for bit, 4 s more compilation.
+    Also for the equations those hooks call at every evaluation (model.transient.derivatives_at and
+    steady_velocity): called, each got the 60-field constants tuple by value; inlined, a length step is 15-21%
+    faster."""
     return fn if _numba_njit is None else _numba_njit(inline="always", **_OPTIONS)(fn)
 
 
