@@ -119,8 +119,9 @@ class Constants(NamedTuple):
 def steady_velocity(x, c):
     """v*(x_bar) of the reference model and theta' = d theta_dot / d x_bar at it.
 
-    Safeguarded Newton inside the smooth piece of the steady curve that holds x (the curve
-    has kinks at v = 0 and v = A66).
+    Closed form below x_bar_0; above it, safeguarded Newton inside the smooth piece of the steady curve that
+    holds x (the curve has kinks at v = 0 and v = A66, and jumps by 2e-4 nm at A66: inside that gap, the A66
+    piece's end).
     """
     if x <= 0.0:
         return c.v_low, 0.0
@@ -143,8 +144,8 @@ def steady_velocity(x, c):
     if x < c.x_a66:
         if x >= c.x_gap:
             # A66's gap (2e-4 nm with the thesis's constants): no steady state has this x_bar, since x_ss jumps over
-            # it at A66. v* stays at the A66 piece's end, where a search of that piece ends (it bisected there for
-            # some 40 iterations at every evaluation: a fifth of a stretch's evaluations cross the gap)
+            # it at A66. v* stays at the A66 piece's end, where a search of that piece ends (a search bisected
+            # there some 40 times at every evaluation, and a 1-3 nm stretch took 10-18% longer)
             return c.v_gap, c.slope_gap
         lo, hi = 0.0, c.A66
         K = c.x_0  # P / (A63 v + 1) at v = 0, theta_dot = A43: exact at x_bar_0, where recoveries end

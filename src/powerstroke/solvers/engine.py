@@ -754,20 +754,27 @@ R_MAX, R_MIN, R_REFUSAL_MAX = range(3)
 @njit
 def _keep(S, n, B, rows):
     """Append to S (len(rows) x capacity, first n filled) B's samples later than S's last, as the runner keeps
-    one sample per time; returns (S, n)."""
+    one sample per time; returns (S, n). S grows once, before the copy: rebound inside the copy's loop it made
+    numba count references at every sample (4% of a batch's time)."""
+    if n + B.shape[1] > S.shape[1]:
+        bigger = np.empty((S.shape[0], max(2 * S.shape[1], n + B.shape[1])))
+        for i in range(S.shape[0]):
+            for m in range(n):
+                bigger[i, m] = S[i, m]
+        S = bigger
+    return S, _append_later(S, n, B, rows)
+
+
+@njit_no_refcount
+def _append_later(S, n, B, rows):
+    """_keep's copy into an S with room for all of B: returns the new n."""
     for j in range(B.shape[1]):
         if n > 0 and not B[ROW_T, j] > S[0, n - 1]:
             continue
-        if n >= S.shape[1]:
-            bigger = np.empty((S.shape[0], 2 * S.shape[1]))
-            for i in range(S.shape[0]):
-                for m in range(n):
-                    bigger[i, m] = S[i, m]
-            S = bigger
         for i in range(rows.size):
             S[i, n] = B[rows[i], j]
         n += 1
-    return S, n
+    return n
 
 
 @njit
