@@ -59,7 +59,11 @@ def main(quick=False, names=None):
             if quick:
                 print(f"{name:<14} {case:<38} {ours * 1e3:14.3f}")
                 continue
-            base = best_of(lambda: fn("lsoda"), 1)
+            try:
+                base = best_of(lambda: fn("lsoda"), 1)
+            except PowerstrokeError as err:  # LSODA can stall at the jump of dx_bar/dt at A66's x_bar (docs/design.md)
+                print(f"{name:<14} {case:<38} {ours * 1e3:14.3f} {'LSODA failed':>11}: {str(err).splitlines()[0][:80]}")
+                continue
             print(f"{name:<14} {case:<38} {ours * 1e3:14.3f} {base * 1e3:11.1f} {base / ours:9.1f}")
 
 
