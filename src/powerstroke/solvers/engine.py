@@ -400,11 +400,13 @@ def _spectral_radius(J, B, B2):
 # --- output buffers -----------------------------------------------------------------------------
 
 @njit
-def _grow(B):
-    out = np.empty((ROWS, 2 * B.shape[1]))
-    for i in range(ROWS):  # explicit loops: numba takes seconds to compile a 2-d slice assignment
-        for j in range(B.shape[1]):
-            out[i, j] = B[i, j]
+def _widened(A, used, columns):
+    """A new array of A's rows and ``columns`` columns, with A's first ``used`` columns copied: how a sample block
+    (integrate) and the batch's kept rows (_keep, integrate_runs) grow."""
+    out = np.empty((A.shape[0], columns))
+    for i in range(A.shape[0]):  # explicit loops: numba takes seconds to compile a 2-d slice assignment
+        for j in range(used):
+            out[i, j] = A[i, j]
     return out
 
 
@@ -497,7 +499,7 @@ def integrate(spec, y0, mode0, c, rtol, atol, sample_dt, max_steps, method, ligh
     BAb = np.empty((NA, NA))
 
     # room for the samples (the grid's points, or one per sample_dt) and the steps' ends, with a quarter to
-    # spare: a block that grows is copied (_grow), and the steps' ends alone made the 0.5 s tetanus's grow
+    # spare: a block that grows is copied (_widened), and the steps' ends alone made the 0.5 s tetanus's grow
     samples = grid_position(t_end, spec) if spec[GRID_DT] > 0.0 else (t_end - t) / max(sample_dt, 1e-9)
     B = np.empty((ROWS, int(min(1.25 * samples, 1e6)) + 64))
 
@@ -578,7 +580,7 @@ def integrate(spec, y0, mode0, c, rtol, atol, sample_dt, max_steps, method, ligh
             k_first = 0
             n_sub = max(1, int(math.ceil(h / sample_dt - 1e-9)))
         while n + n_sub > B.shape[1]:  # room for every sample of the step: _sample_step allocates nothing
-            B = _grow(B)
+            B = _widened(B, n, 2 * B.shape[1])
         n, which, s_lo, s_hi, nf = _sample_step(t, h, t_b, last, y, y_new, K, Dd, ros, spec, c, mode, k_first, n_sub,
                                                 record_end, light, B, n, ys, dys, auxs, aux1, g_prev, g, work7)
         nfev += nf
@@ -651,7 +653,7 @@ def integrate(spec, y0, mode0, c, rtol, atol, sample_dt, max_steps, method, ligh
         t = t + h_e
         _copy(y_new, y)
         if n >= B.shape[1]:
-            B = _grow(B)
+            B = _widened(B, n, 2 * B.shape[1])
         model.record(B, n, t, y, aux1, spec, c, mode)
         n += 1
         events += 1
@@ -757,11 +759,7 @@ def _keep(S, n, B, rows):
     one sample per time; returns (S, n). S grows once, before the copy: rebound inside the copy's loop it made
     numba count references at every sample (4% of a batch's time)."""
     if n + B.shape[1] > S.shape[1]:
-        bigger = np.empty((S.shape[0], max(2 * S.shape[1], n + B.shape[1])))
-        for i in range(S.shape[0]):
-            for m in range(n):
-                bigger[i, m] = S[i, m]
-        S = bigger
+        S = _widened(S, n, max(2 * S.shape[1], n + B.shape[1]))
     return S, _append_later(S, n, B, rows)
 
 
@@ -829,10 +827,7 @@ def integrate_runs(first, last, specs, seg_of_run, y0s, modes0, consts, const_of
     rows = _kept_rows(read_row, refusal_row)
     for r in range(first, last):
         n = n0s[const_of[r]]
-        S = np.empty((4, max(1024, 2 * n)))
-        for i in range(4):
-            for m in range(n):
-                S[i, m] = S0s[const_of[r], i, m]
+        S = _widened(S0s[const_of[r]], n, max(1024, 2 * n))
         S, n, y, mode, status[r], t_info, B = _integrate_kept(specs, seg_of_run[r], seg_of_run[r + 1], y0s[r].copy(),
                                                               modes0[r].copy(), consts[const_of[r]], rtol, atol,
                                                               sample_dts, max_steps, method, rows, S, n)
