@@ -20,21 +20,28 @@ def one_line_input_error(call, *fragments):
     return message
 
 
-def check_param(check):
-    """A validation check as a pytest parameter; a known failure is a strict xfail, so that it
-    fails the day it starts to pass."""
-    marks = [pytest.mark.xfail(strict=True, reason=check.known_failure)] if check.known_failure else []
-    return pytest.param(check, id=check.name, marks=marks)
+def check_params(checks):
+    """Validation checks as pytest parameters, each under both parameter sets (parameters.PARAMETER_SETS); a
+    known failure under a set is a strict xfail there, so that it fails the day it starts to pass."""
+    from powerstroke.parameters import PARAMETER_SETS
+
+    out = []
+    for p in PARAMETER_SETS.values():
+        for check in checks:
+            known = check.known_under(p)
+            marks = [pytest.mark.xfail(strict=True, reason=known)] if known else []
+            out.append(pytest.param(check, p, id=f"{p.name}: {check.name}", marks=marks))
+    return out
 
 
-def assert_check_passes(check):
-    """Run one validation check and fail with its measured value, expectation and reason."""
+def assert_check_passes(check, params):
+    """Run one validation check under ``params`` and fail with its measured value, expectation and reason."""
     from powerstroke.validation import run_checks
 
-    (result,) = run_checks(checks=[check])
+    (result,) = run_checks(params, checks=[check])
     assert result.passed, (
-        f"{check.name}: powerstroke {result.value:.5g}, expected {check.compare} {check.expected:g} "
-        f"(tol {check.tolerance:g}); {check.reason}"
+        f"{check.name} ({params.name}): powerstroke {result.value:.5g}, expected {check.compare} "
+        f"{check.expected:g} (tol {check.tolerance:g}); {check.reason}"
     )
 
 

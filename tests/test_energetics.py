@@ -11,12 +11,12 @@ from powerstroke.protocols.schema import Hold, LengthStep, Protocol, Ramp
 from powerstroke.simulation import simulate
 from powerstroke.validation import ENERGETICS_CHECKS, SECTIONS
 
-from helpers import assert_check_passes, check_param
+from helpers import assert_check_passes, check_params
 
 
-@pytest.mark.parametrize("check", [check_param(c) for c in ENERGETICS_CHECKS])
-def test_energetics_check(check):
-    assert_check_passes(check)
+@pytest.mark.parametrize("check, params", check_params(ENERGETICS_CHECKS))
+def test_energetics_check(check, params):
+    assert_check_passes(check, params)
 
 
 def test_the_checks_are_a_section_of_their_own():

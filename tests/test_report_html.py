@@ -10,10 +10,10 @@ ESCAPED = "&lt;script&gt;alert(&#x27;x&#x27;)&lt;/script&gt; &amp; co"
 STEM = "fig <i>&'"  #: a file name (no slash)
 
 
-def row(**changes):
-    base = {"id": "x", "figure": "4.3", "section": "", "where": "line 1", "claim": "a claim", "kind": "prediction",
-            "reference": 1.0, "comparison": "rel", "tolerance": 0.05, "model": 1.01, "status": STATUS["pass"],
-            "source": "thesis", "reason": "printed to 2 digits", "known_failure": ""}
+def row(kind="prediction", status=STATUS["pass"], known_failure="", **changes):
+    base = {"id": "x", "figure": "4.3", "section": "", "where": "line 1", "claim": "a claim", "reference": 1.0,
+            "comparison": "rel", "tolerance": 0.05, "source": "thesis", "reason": "printed to 2 digits",
+            "sets": {"a set": {"kind": kind, "model": 1.01, "status": status, "known_failure": known_failure}}}
     return {**base, **changes}
 
 

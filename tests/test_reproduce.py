@@ -4,6 +4,7 @@ the validation list's (the same `run_checks` the validation tests assert on)."""
 import csv
 import html
 import re
+from pathlib import Path
 
 import pytest
 
@@ -11,7 +12,8 @@ from powerstroke.cli import main
 from powerstroke.errors import NumericalError
 from powerstroke.figures import catalog
 from powerstroke.report import reproduce
-from powerstroke.report.checktable import COLUMNS, check_rows, status
+from powerstroke.parameters import PARAMETER_SETS
+from powerstroke.report.checktable import PER_SET, check_rows, columns, counted, status, summary_lines
 from powerstroke.report.html import IDENTITY_NOTE
 from powerstroke.validation import ALL_CHECKS, run_checks
 
@@ -43,50 +45,69 @@ def test_every_figure_is_written_with_its_csv(full_run):
 
 @pytest.fixture(scope="module")
 def fresh(full_run):
-    """The checks run again here, independently of the report."""
-    return run_checks(checks=ALL_CHECKS)
+    """The checks run again here under each parameter set, independently of the report."""
+    return {name: run_checks(p, checks=ALL_CHECKS) for name, p in PARAMETER_SETS.items()}
 
 
 def test_report_table_is_the_validation_list(full_run, fresh):
-    """The report renders every check once, with the status `run_checks` gives it here; its summary
-    counts the thesis's predictions and data apart from the consistency identities, and neither with the
-    checks of a section beyond the thesis (Check.section)."""
+    """The report renders every check once under each set, with the status `run_checks` gives it here; its
+    summary counts, per set, the thesis's predictions and data apart from the identities and fitted
+    quantities, and neither with the checks of a section beyond the thesis (Check.section)."""
     out, r = full_run
-    assert [x.check.name for x in r.results] == [c.name for c in ALL_CHECKS]
-    assert [status(x) for x in r.results] == [status(x) for x in fresh]
+    assert list(r.results) == list(PARAMETER_SETS)
     text = (out / "report.html").read_text()
-    for label, keep in (("Predictions and data", lambda k: k != "identity"), ("Consistency identities", lambda k: k == "identity")):
-        numbers = re.search(label + r": <b>(\d+)</b> \w+ ?\w*, <b>(\d+)</b> fail, <b>(\d+)</b> are known failures", text)
-        statuses = [status(x) for x in fresh if keep(x.check.kind) and not x.check.section]  # the thesis's
-        assert tuple(map(int, numbers.groups())) == tuple(statuses.count(s) for s in ("pass", "fail", "known")), label
+    for name, results in fresh.items():
+        assert [x.check.name for x in r.results[name]] == [c.name for c in ALL_CHECKS]
+        assert [status(x) for x in r.results[name]] == [status(x) for x in results]
+        numbers = re.search(f"<b>{name}</b>: predictions and data <b>(\\d+)</b> pass, <b>(\\d+)</b> fail, "
+                            f"<b>(\\d+)</b> are known failures", text)
+        statuses = [status(x) for x in results if x.kind in ("prediction", "data") and not x.check.section]
+        assert tuple(map(int, numbers.groups())) == tuple(statuses.count(s) for s in ("pass", "fail", "known")), name
     for number in THESIS_FIGURES:
         assert f"id='fig{number}'" in text
 
 
-def test_identities_are_tabulated_apart(full_run):
-    """In every section, identities come after the note that they are not counted, predictions and data before it."""
+def test_one_count_everywhere(full_run, fresh, capsys):
+    """The CLI's closing lines are the counts of the rows made here, thesis and beyond apart; the README
+    quotes the same lines (so that its numbers are today's)."""
+    out, r = full_run
+    lines = summary_lines(check_rows(fresh))
+    assert r.summary() == lines
+    assert any(line.startswith("thesis-printed, thesis:") for line in lines)
+    assert any(line.startswith("thesis-reidentified, beyond the thesis:") for line in lines)
+    readme = (Path(__file__).resolve().parents[1] / "README.md").read_text()
+    for line in lines:
+        assert line in readme, line
+
+
+def test_identities_and_fitted_are_tabulated_apart(full_run):
+    """In every section, the rows that count under no set come after the note that they are not counted, the
+    predictions and data (under some set) before it."""
     out, r = full_run
     sections = (out / "report.html").read_text().split("<h2 id=")[1:]
-    claims = {x.check.name: x.check.kind for x in r.results}
+    claims = {row["claim"]: counted(row) for row in r.rows}
     for section in sections:
         split = section.find(IDENTITY_NOTE)
-        for name, kind in claims.items():
+        for name, counts in claims.items():
             at = section.find(f"<td>{html.escape(name, quote=True)}</td>")
             if at >= 0:
-                assert (kind == "identity") == (0 <= split < at), (name, kind)
+                assert (not counts) == (0 <= split < at), name
 
 
 def test_checks_csv_is_the_same_table(full_run, fresh):
-    """checks.csv holds one row per check, equal to the rows made from run_checks' results here."""
+    """checks.csv holds one row per check, with each set's columns, equal to the rows made from run_checks'
+    results here."""
     out, _ = full_run
     with open(out / "checks.csv", newline="") as fh:
         reader = csv.DictReader(fh)
-        assert tuple(reader.fieldnames) == COLUMNS
+        assert tuple(reader.fieldnames) == columns(PARAMETER_SETS)
         written = list(reader)
     expected = check_rows(fresh)
     assert len(written) == len(expected) == len(ALL_CHECKS)
     for got, want in zip(written, expected):
-        for key, value in want.items():
+        flat = {k: v for k, v in want.items() if k != "sets"}
+        flat.update({f"{f}:{n}": s[f] for n, s in want["sets"].items() for f in PER_SET})
+        for key, value in flat.items():
             assert (float(got[key]) if isinstance(value, float) else got[key]) == value, (want["id"], key)
 
 

@@ -13,17 +13,17 @@ from powerstroke.protocols import Activation, Hold, Protocol, json_schema, load_
 from powerstroke.simulation import simulate
 from powerstroke.validation import SECTIONS, TWITCH_CHECKS
 
-from helpers import check_param, one_line_input_error
+from helpers import check_params, one_line_input_error
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples" / "protocols"
 TWITCH = "thesis_twitch"
 
 
-@pytest.mark.parametrize("check", [check_param(c) for c in TWITCH_CHECKS])
-def test_twitch_check(check):
+@pytest.mark.parametrize("check, params", check_params(TWITCH_CHECKS))
+def test_twitch_check(check, params):
     from helpers import assert_check_passes
 
-    assert_check_passes(check)
+    assert_check_passes(check, params)
 
 
 def test_the_checks_are_a_section_of_their_own():

@@ -9,12 +9,12 @@ import pytest
 
 from powerstroke.validation import DYNAMIC_CHECKS
 
-from helpers import assert_check_passes, check_param
+from helpers import assert_check_passes, check_params
 
 
-@pytest.mark.parametrize("check", [check_param(c) for c in DYNAMIC_CHECKS])
-def test_dynamic_check(check):
-    assert_check_passes(check)
+@pytest.mark.parametrize("check, params", check_params(DYNAMIC_CHECKS))
+def test_dynamic_check(check, params):
+    assert_check_passes(check, params)
 
 
 @pytest.mark.parametrize("release_nm", [10.0, 13.5, 15.0])

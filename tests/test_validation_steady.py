@@ -8,12 +8,12 @@ import pytest
 
 from powerstroke.validation import ALL_CHECKS, STEADY_CHECKS, run_checks
 
-from helpers import assert_check_passes, check_param
+from helpers import assert_check_passes, check_params
 
 
-@pytest.mark.parametrize("check", [check_param(c) for c in STEADY_CHECKS])
-def test_steady_check(check):
-    assert_check_passes(check)
+@pytest.mark.parametrize("check, params", check_params(STEADY_CHECKS))
+def test_steady_check(check, params):
+    assert_check_passes(check, params)
 
 
 def test_checks_can_fail():

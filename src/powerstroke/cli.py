@@ -13,6 +13,7 @@ from .export.command import add_export_parser, run_export
 from .fitting.command import add_fit_parser, run_fit
 from .sweep.command import add_sweep_parser, run_sweep
 from .sweep.sensitivity import add_sensitivity_parser, run_sensitivity
+from .parameters import THESIS
 from .parameters.overrides import add_model_option, add_parameter_options, parameters_from_args
 from .units import to_internal
 
@@ -338,15 +339,14 @@ def _run_reproduce(args) -> int:
         elif args.progress:
             print(f"[{done}/{total}] {what}", file=sys.stderr, flush=True)
 
-    r = reproduce(args.out, p, args.figure, progress)
+    # the published set unchanged: every check on both sets (parameters.PARAMETER_SETS); else on the user's
+    r = reproduce(args.out, None if p == THESIS else p, args.figure, progress)
     if show:
         print(file=sys.stderr)
     print(f"wrote {len(r.written)} files to {args.out} in {r.seconds:.1f} s; open {args.out / 'report.html'}")
-    for label, kinds in (("predictions and data", ("prediction", "data")),
-                         ("consistency identities (not counted as reproduced)", ("identity",))):
-        print(f"{label}: {r.count('pass', kinds)} pass, {r.count('fail', kinds)} fail, "
-              f"{r.count('known', kinds)} known failures, {r.count('unexpected', kinds)} known failures now pass")
-    return 0 if r.count("fail") == 0 else 1
+    for line in r.summary():
+        print(line)
+    return 1 if r.failed() else 0
 
 
 def _run_params(args) -> int:

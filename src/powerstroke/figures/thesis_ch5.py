@@ -13,10 +13,9 @@ from ..data import fhs_feature
 from ..experiments import HOLD_BEFORE_MS, length_step, load_clamp, step_ladder
 from ..model.steady import steady_state
 from ..parameters import ParameterSet
-from ..validation.dynamic import FAST_LADDER_NM, FIG_5_9_LOADS, LOAD_STEP_LOADS, fig_5_9_run, load_step_run
+from ..validation.dynamic import FAST_LADDER_NM, FIG_5_9_LOADS, LADDER_NM, LOAD_STEP_LOADS, fig_5_9_run, load_step_run
 from .data import FigureData, Panel, Series
 
-LADDER_NM = tuple(float(a) for a in np.arange(-14.0, 4.01, 0.5) if a != 0.0)  #: FHS 1977 Fig. 13's range
 STEP = "from the isometric tetanus (pCa 4.5, [ATP] 5 mM, SL 2.1 um), 1% T0 floor"
 FHS_POINTS = "Ford et al. 1977 characteristic point (data/ford1977_features.csv)"
 COLORS = ("k", "tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple", "tab:brown", "tab:pink", "tab:gray",

@@ -158,17 +158,33 @@ def check_combination(v: Mapping[str, float]) -> None:
                 f"changes sign there; V_m, zero_tension_speed, {a} and {b} must change together")
 
 
-THESIS = ParameterSet(SPECS, INTERNAL, name="thesis (frog, ~0 C)", check=check_combination)
+#: The set powerstroke runs by default: the thesis's printed values as decoded, except the three chapter 5
+#: constants of REIDENTIFIED, which powerstroke re-identified (docs/thesis-decoding.md section 11). It is not
+#: the thesis's own set; THESIS_PRINTED is.
+THESIS = ParameterSet(SPECS, INTERNAL, name="thesis-reidentified", check=check_combination)
 
 #: [N m^-2] T0 as a stress: the thesis's maximum isometric tension, 22.5 N/cm^2 (Sec. 4.5.2, seed line 1000),
 #: which T0 per thick filament divides among 500 filaments per um^2; what a force in N m^-2 is read against
 T0_STRESS_N_M2 = 2.25e5
 
-#: the same set with the chapter 5 constants that powerstroke re-identified at their printed
-#: readings (docs/thesis-decoding.md section 11): for comparisons, not for predictions
-THESIS_PRINTED = THESIS.replace(A92=3000.0, A94=27.04, A95_low=3.5e5, name="thesis as printed (frog, ~0 C)")
+#: What powerstroke re-identified, and against what: the constant -> its printed reading (internal units). The
+#: features are the twelve of docs/thesis-decoding.md section 11 (data/ford1977_features.csv): T1 reaching
+#: the floor in 0.2 and 0.1 ms releases, T2 after 13.5 nm, phase 2 after -4, -3, -2, +1, +2 nm, T2 after
+#: -2 and +2 nm, and T1's chord slope of +1 over -1 nm and of +2 over -2 nm.
+REIDENTIFIED = {"A92": 3000.0, "A94": 27.04, "A95_low": 3.5e5}
+REIDENTIFIED_AGAINST = ("release at which T1 reaches the floor, 0.2 and 0.1 ms steps", "T2 after a 13.5 nm release",
+                        "phase 2 after -4, -3, -2, +1 and +2 nm", "T2 after -2 and +2 nm",
+                        "T1 chord slope, +1 over -1 nm and +2 over -2 nm")
+
+#: The thesis's set as printed and decoded (the decoding record's readings of every constant, A92, A94 and
+#: A95_low included): what the thesis's own text gives.
+THESIS_PRINTED = THESIS.replace(**REIDENTIFIED, name="thesis-printed")
+
+#: The two sets every check is evaluated on (``powerstroke reproduce``): name -> set
+PARAMETER_SETS = {THESIS_PRINTED.name: THESIS_PRINTED, THESIS.name: THESIS}
 
 
 def thesis_parameters() -> ParameterSet:
-    """The thesis's parameter set (immutable; use ``.replace`` or ``.with_quantities`` for variants)."""
+    """The set powerstroke runs by default, THESIS (the printed set with REIDENTIFIED's three constants
+    re-identified; immutable: use ``.replace`` or ``.with_quantities`` for variants)."""
     return THESIS

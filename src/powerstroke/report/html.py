@@ -17,8 +17,8 @@ from pathlib import Path
 from string import Template
 
 from ..validation import SECTIONS
-from ..validation.check import KINDS
-from .checktable import STATUS
+from ..validation.check import KINDS, REPRODUCING
+from .checktable import STATUS, counted, tally
 
 
 class Html(str):
@@ -41,10 +41,11 @@ def join(parts, sep: str = "") -> Html:
 
 
 STATUS_KEY = {word: key for key, word in STATUS.items()}  #: table word -> CSS class and count key
-IDENTITY_WHAT = Html("a definition, the thesis's own arithmetic from its parameters, or a value a parameter was set "
-                     "to meet")
-IDENTITY_NOTE = Html(f"Consistency identities ({IDENTITY_WHAT}): they check that powerstroke reads the thesis "
-                     "as it computed, and are not counted as reproduced.")
+IDENTITY_WHAT = Html("an identity (a definition, arithmetic on the inputs, a property true by construction, or an "
+                     "input compared with the range it was chosen from) or fitted (a quantity a parameter was "
+                     "fitted to, by the thesis or by powerstroke's re-identification)")
+IDENTITY_NOTE = Html(f"Not counted as reproduced under either parameter set: each is {IDENTITY_WHAT}. They check "
+                     "that powerstroke reads the thesis as it computed.")
 
 
 EXPECTED = {"rel": "$e &plusmn; $tol%", "abs": "$e &plusmn; $tol", "max": "&le; $e", "min": "&ge; $e"}
@@ -56,29 +57,33 @@ def expected_text(row: dict) -> Html:
                 tol=f"{100 * tol:.3g}" if compare == "rel" else f"{tol:.3g}")
 
 
-CHECK_ROW = ("<tr class='$key'><td>$claim</td><td>$where</td><td>$expected</td><td>$model</td>"
-             "<td class='status'>$status</td><td>$source</td><td>$why</td></tr>")
+CHECK_ROW = "<tr><td>$claim</td><td>$where</td><td>$expected</td>$results<td>$source</td><td>$why</td></tr>"
+RESULT_CELLS = "<td>$kind</td><td>$model</td><td class='status $key'>$status</td>"
 
 
 def _check_table(rows: list[dict]) -> Html:
+    names = list(rows[0]["sets"])
     out = []
     for row in rows:
-        why = (fill("$reason <em>Known failure: $known</em>", reason=row["reason"], known=row["known_failure"])
-               if row["known_failure"] else row["reason"])
-        out.append(fill(CHECK_ROW, key=STATUS_KEY[row["status"]], claim=row["claim"], where=row["where"],
-                        expected=expected_text(row), model=f"{row['model']:.5g}", status=row["status"],
-                        source=row["source"], why=why))
-    return fill("<table class='checks'><tr><th>quantity</th><th>where</th><th>thesis or data</th><th>powerstroke</th>"
-                "<th>result</th><th>source</th><th>tolerance: reason</th></tr>$rows</table>", rows=join(out))
+        known = [fill("<em>Known failure ($name): $known</em>", name=name, known=r["known_failure"])
+                 for name, r in row["sets"].items() if r["known_failure"]]
+        results = [fill(RESULT_CELLS, kind=r["kind"], model=f"{r['model']:.5g}", key=STATUS_KEY[r["status"]],
+                        status=r["status"]) for r in row["sets"].values()]
+        out.append(fill(CHECK_ROW, claim=row["claim"], where=row["where"], expected=expected_text(row),
+                        results=join(results), source=row["source"], why=join([row["reason"], *known], " ")))
+    heads = join(fill("<th>kind, $name</th><th>$name</th><th>result, $name</th>", name=n) for n in names)
+    return fill("<table class='checks'><tr><th>quantity</th><th>where</th><th>thesis or data</th>$heads"
+                "<th>source</th><th>tolerance: reason</th></tr>$rows</table>", heads=heads, rows=join(out))
 
 
 def _check_tables(rows: list[dict]) -> Html:
-    """Predictions and data first; consistency identities in their own table, said not to count."""
-    reproduced = [r for r in rows if r["kind"] != "identity"]
-    identities = [r for r in rows if r["kind"] == "identity"]
+    """Rows that count as reproduced under some set (predictions and data) first; the others, identities and
+    fitted quantities, in their own table, said not to count."""
+    reproduced = [r for r in rows if counted(r)]
+    not_counted = [r for r in rows if not counted(r)]
     parts = [_check_table(reproduced)] if reproduced else []
-    if identities:
-        parts += [fill("<p class='note'>$note</p>", note=IDENTITY_NOTE), _check_table(identities)]
+    if not_counted:
+        parts += [fill("<p class='note'>$note</p>", note=IDENTITY_NOTE), _check_table(not_counted)]
     return join(parts) or Html("<p class='note'>No quantitative check belongs here.</p>")
 
 
@@ -113,30 +118,60 @@ def fit_section(fits) -> Html:
                 "<th>deviation</th><th>not identifiable</th></tr>$rows</table>", rows=join(rows))
 
 
-def _counts(rows: list[dict]) -> dict[str, int]:
-    counts = dict.fromkeys(STATUS, 0)
-    for row in rows:
-        counts[STATUS_KEY[row["status"]]] += 1
-    return counts
+SUMMARY_ROW = ("<tr><td>$label</td><td>$set</td><td>$total</td><td>$pass</td><td>$fail</td><td>$known</td>"
+               "<td>$unexpected</td></tr>")
 
 
-SUMMARY_ROW = "<tr><td>$label</td><td>$total</td><td>$pass</td><td>$fail</td><td>$known</td><td>$unexpected</td></tr>"
+def _summary_rows(label, rows: list[dict], kinds) -> Html:
+    """One summary row per parameter set: the statuses of ``rows`` among those of ``kinds`` under it."""
+    names = list(rows[0]["sets"]) if rows else []
+    parts = []
+    for name in names:
+        c = tally(rows, name, kinds)
+        parts.append(fill(SUMMARY_ROW, label=label, set=name, total=sum(c.values()), **c))
+    return join(parts)
 
 
-def _summary_row(label, c: dict[str, int]) -> Html:
-    return fill(SUMMARY_ROW, label=label, total=sum(c.values()), **c)
+SUMMARY_HEAD = ("<tr><th>$what</th><th>parameter set</th><th>checks</th><th>pass</th><th>fail</th>"
+                "<th>known failure</th><th>unexpected pass</th></tr>")
+COUNT = ("<li><b>$name</b>: predictions and data <b>$pass</b> pass, <b>$fail</b> fail, <b>$known</b> are "
+         "known failures (documented non-reproductions), <b>$unexpected</b> known failures now pass; not counted "
+         "(identities and fitted): <b>$n_pass</b> hold, <b>$n_fail</b> fail, <b>$n_known</b> are known "
+         "failures.</li>")
 
 
-SUMMARY_HEAD = ("<tr><th>$what</th><th>checks</th><th>pass</th><th>fail</th><th>known failure</th>"
-                "<th>unexpected pass</th></tr>")
+def _counts(rows: list[dict]) -> Html:
+    """The thesis's counts, one line per set (the numbers checktable.summary_lines prints)."""
+    names = list(rows[0]["sets"]) if rows else []
+    lines = []
+    for name in names:
+        r, n = tally(rows, name, REPRODUCING), tally(rows, name, ("identity", "fitted"))
+        lines.append(fill(COUNT, name=name, **r, **{f"n_{k}": v for k, v in n.items()}))
+    return fill("<ul>$lines</ul>", lines=join(lines))
+
+
+def reidentified_section(printed: dict, reidentified: dict, features) -> Html:
+    """What powerstroke re-identified: each constant's printed and re-identified value, and the features."""
+    rows = [fill("<tr><td>$name</td><td>$printed</td><td>$new</td></tr>", name=k, printed=f"{v:.6g}",
+                 new=f"{reidentified[k]:.6g}") for k, v in printed.items()]
+    return fill("<h2 id='sets'>The two parameter sets</h2>"
+                "<p><b>thesis-printed</b> is the thesis's set as printed and decoded (docs/thesis-decoding.md). "
+                "<b>thesis-reidentified</b>, the set powerstroke runs by default, differs from it in these "
+                "constants of Eq. 5.10 (internal units), which powerstroke re-identified by least squares "
+                "(decoding record section 11):</p><table><tr><th>constant</th><th>thesis-printed</th>"
+                "<th>thesis-reidentified</th></tr>$rows</table><p>against these features of Ford, Huxley & Simmons "
+                "1977 (data/ford1977_features.csv): $features. Under thesis-reidentified a check of one of them is "
+                "of kind <em>fitted</em> and is not counted. Every other constant is the same in both sets; "
+                "several of them the thesis itself fitted, each noted in its check as <em>fitted</em>.</p>",
+                rows=join(rows), features="; ".join(features))
 
 
 CSS = """
 body { font-family: sans-serif; max-width: 70em; margin: 2em auto; line-height: 1.4; color: #222; }
 table { border-collapse: collapse; margin: 0.5em 0 1.5em; font-size: 0.9em; }
 td, th { border: 1px solid #ccc; padding: 0.25em 0.5em; vertical-align: top; text-align: left; }
-tr.pass td.status { color: #1a7f37; } tr.fail td.status { color: #fff; background: #cf222e; }
-tr.known td.status { color: #9a6700; } tr.unexpected td.status { color: #fff; background: #bf8700; }
+td.status.pass { color: #1a7f37; } td.status.fail { color: #fff; background: #cf222e; }
+td.status.known { color: #9a6700; } td.status.unexpected { color: #fff; background: #bf8700; }
 img { max-width: 100%; } .caption { font-style: italic; } .note { color: #555; font-size: 0.9em; }
 """
 
@@ -145,15 +180,16 @@ PAGE = """<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'><title>powe
 <style>$css</style></head><body>
 <h1>Reproduction of the thesis's chapters 4 and 5</h1>
 <p>$meta</p>
-<p>Every curve is computed from the model's equations and the identified parameters; nothing is tuned \
-to a target. How the OCR'd thesis was read, and where powerstroke departs from it, is in the \
-<a href='thesis-decoding.md'>decoding record</a>. The checks below are the same list the test suite \
-runs (<code>powerstroke.validation</code>), and the same rows as <a href='checks.csv'>checks.csv</a>.</p>
+<p>Every curve is computed from the model's equations and a parameter set; every check is evaluated on \
+both sets, the thesis's as printed and powerstroke's with three constants re-identified (<a href='#sets'>which, \
+and against what</a>). The figures are drawn with $figure_set. How the OCR'd thesis was read, and where \
+powerstroke departs from it, is in the <a href='thesis-decoding.md'>decoding record</a>. The checks below are \
+the same list the test suite runs (<code>powerstroke.validation</code>), and the same rows as \
+<a href='checks.csv'>checks.csv</a>.</p>
 <h2>Summary</h2>
-<p>Predictions and data: <b>$r_pass</b> checks pass, <b>$r_fail</b> fail, <b>$r_known</b> are known failures \
-(documented non-reproductions), <b>$r_unexpected</b> known failures now pass.</p>
-<p>Consistency identities: <b>$i_pass</b> hold, <b>$i_fail</b> fail, <b>$i_known</b> are known failures, \
-<b>$i_unexpected</b> known failures now pass. They are not counted as reproduced: each is $identity_what.</p>
+<p>The thesis's checks. Only predictions and data count as reproduced; identities and fitted quantities \
+never do (each is $identity_what):</p>
+$counts
 $beyond_note<table>$kind_head$kind_rows</table>
 <table>$figure_head$figure_rows</table>
 $sections<h2 id='other'>Values without a figure</h2>
@@ -161,7 +197,7 @@ $other
 $beyond</body></html>"""
 
 BEYOND_NOTE = ("<p>These counts are the thesis's; the checks beyond it ($titles) are counted in their own rows "
-               "below.</p>")
+               "below, by the same rule.</p>")
 BEYOND = """<h2 id='$key'>$title</h2>
 <p class='note'>Experiments beyond the thesis's figures, checked against the sources named in each row; \
 the thesis's own checks above are unchanged by them.</p>
@@ -179,7 +215,7 @@ $checks
 
 def write_report(path: Path, figures, rows: list[dict], meta: dict[str, str], extra_sections=()) -> None:
     """``figures``: FigureData in order, drawn beside ``path`` as <stem>.png/.svg/.csv; ``rows``: checktable.check_rows.
-    ``extra_sections``: Html (``fit_section``); a plain string is escaped as text."""
+    ``extra_sections``: Html (``fit_section``, ``reidentified_section``); a plain string is escaped as text."""
     by_figure: dict[str, list[dict]] = {}
     by_section: dict[str, list[dict]] = {}
     for row in rows:
@@ -188,16 +224,14 @@ def write_report(path: Path, figures, rows: list[dict], meta: dict[str, str], ex
         else:
             by_figure.setdefault(row["figure"], []).append(row)
     thesis = [r for r in rows if not r["section"]]  # the summary's counts are the thesis's; a section's its own row
-    reproduced = _counts([r for r in thesis if r["kind"] != "identity"])
-    identity = _counts([r for r in thesis if r["kind"] == "identity"])
-    kind_rows = [_summary_row(kind, _counts([r for r in thesis if r["kind"] == kind])) for kind in KINDS]
+    kind_rows = [_summary_rows(kind, thesis, (kind,)) for kind in KINDS]
     links = [(fill("<a href='#fig$n'>Fig. $n</a>", n=fig.number), fig.number) for fig in figures]
     links.append((Html("<a href='#other'>values without a figure</a>"), ""))
-    figure_rows = [_summary_row(label, _counts(by_figure.get(key, []))) for label, key in links]
+    figure_rows = [_summary_rows(label, by_figure.get(key, []), KINDS) for label, key in links]
     # the sections beyond the thesis, after its own: in SECTIONS' order, a key it does not name by that key
     beyond = sorted(by_section, key=lambda key: (list(SECTIONS).index(key) if key in SECTIONS else len(SECTIONS), key))
     titles = {key: SECTIONS.get(key, key) for key in beyond}
-    figure_rows += [_summary_row(fill("<a href='#$key'>$title</a>", key=key, title=title), _counts(by_section[key]))
+    figure_rows += [_summary_rows(fill("<a href='#$key'>$title</a>", key=key, title=title), by_section[key], KINDS)
                     for key, title in titles.items()]
     sections = [fill("$section\n", section=part) for part in extra_sections]
     for fig in figures:
@@ -207,7 +241,7 @@ def write_report(path: Path, figures, rows: list[dict], meta: dict[str, str], ex
                              notes=join(notes), png=base64.b64encode(png).decode(), stem=fig.stem,
                              checks=_check_tables(by_figure.get(fig.number, []))))
     page = fill(PAGE, css=Html(CSS), meta=join([fill("<b>$k</b>: $v", k=k, v=v) for k, v in meta.items()], "<br>"),
-                **{f"r_{k}": v for k, v in reproduced.items()}, **{f"i_{k}": v for k, v in identity.items()},
+                counts=_counts(thesis), figure_set=meta.get("figures drawn with", "the default set"),
                 identity_what=IDENTITY_WHAT, kind_head=fill(SUMMARY_HEAD, what="kind"), kind_rows=join(kind_rows),
                 figure_head=fill(SUMMARY_HEAD, what="figure"), figure_rows=join(figure_rows),
                 sections=join(sections), other=_check_tables(by_figure.get("", [])),

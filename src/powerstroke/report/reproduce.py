@@ -16,11 +16,11 @@ from ..errors import InputError
 from ..figures.catalog import FIGURES
 from ..figures.data import FigureData, draw, write_csv
 from ..output import Outputs
-from ..parameters import THESIS, ParameterSet
+from ..parameters import PARAMETER_SETS, REIDENTIFIED, REIDENTIFIED_AGAINST, THESIS, ParameterSet
 from ..validation import ALL_CHECKS, CheckResult, run_checks
 from ..validation.check import KINDS
-from .checktable import check_rows, status, write_checks_csv
-from .html import fit_section, write_report
+from .checktable import check_rows, summary_lines, write_checks_csv
+from .html import fit_section, reidentified_section, write_report
 
 REPORT = "report.html"
 CHECK_TABLE = "checks.csv"
@@ -33,13 +33,18 @@ NOT_RERUN = {"length-steps": "not rerun here (about 12 s of simulations): run `p
 @dataclass(frozen=True)
 class Reproduction:
     figures: tuple[FigureData, ...]
-    results: tuple[CheckResult, ...]
+    results: dict[str, tuple[CheckResult, ...]]  #: parameter set name -> the checks' results under it
+    rows: tuple[dict, ...]  #: checktable.check_rows of ``results``: what checks.csv and the report hold
     written: tuple[Path, ...]
     seconds: float
 
-    def count(self, which: str, kinds=KINDS) -> int:
-        """Checks with status ``which`` among those of the given kinds (validation.check.KINDS)."""
-        return sum(status(r) == which for r in self.results if r.check.kind in kinds)
+    def summary(self) -> list[str]:
+        """The counts per set, thesis and beyond apart (checktable.summary_lines)."""
+        return summary_lines(list(self.rows))
+
+    def failed(self) -> bool:
+        """Did a check that should pass fail, under any set?"""
+        return any(s["status"] == "fail" for row in self.rows for s in row["sets"].values())
 
 
 def _select(numbers) -> list[str]:
@@ -51,8 +56,11 @@ def _select(numbers) -> list[str]:
     return [n for n in FIGURES if n in numbers]
 
 
-def reproduce(out_dir: Path, params: ParameterSet = THESIS, figures=None, progress=None) -> Reproduction:
-    """Draw the selected figures (default: all 19), run their checks, write checks.csv and the report into ``out_dir``."""
+def reproduce(out_dir: Path, params: ParameterSet | None = None, figures=None, progress=None) -> Reproduction:
+    """Draw the selected figures (default: all 19), run their checks, write checks.csv and the report into ``out_dir``.
+
+    With ``params`` None every check runs on both sets of parameters.PARAMETER_SETS and the figures are drawn
+    with THESIS; with a set of the user's, the figures and the checks use that one set."""
     out_dir = Path(out_dir)
     if out_dir.exists() and not out_dir.is_dir():
         raise InputError(f"--out {out_dir} exists and is not a directory")
@@ -60,6 +68,8 @@ def reproduce(out_dir: Path, params: ParameterSet = THESIS, figures=None, progre
     start = time.perf_counter()
     child = _prepare_engines(BEYOND_MODELS) if figures is None else None
     built = []
+    sets = PARAMETER_SETS if params is None else {params.name or "custom": params}
+    params = THESIS if params is None else params
     for i, number in enumerate(numbers):
         if progress:
             progress(f"Fig. {number}", i, len(numbers))
@@ -71,14 +81,18 @@ def reproduce(out_dir: Path, params: ParameterSet = THESIS, figures=None, progre
     checks = [c for c in ALL_CHECKS if c.figure in numbers or (c.figure == "" and figures is None)]
     if child is not None:
         child.wait()  # its engines are on disk now (or it failed: they compile here, as without it)
-    results = run_checks(params, checks)
+    results = {name: tuple(run_checks(p, checks)) for name, p in sets.items()}
     fits = _refits(params, progress) if figures is None else []
     meta = {
         "powerstroke": _version(),
-        "parameters": params.name,
+        "checks evaluated with": ", ".join(sets),
+        "figures drawn with": params.name,
         "figures": ", ".join(numbers),
         "date": time.strftime("%Y-%m-%d %H:%M:%S"),
     }
+    extra = [reidentified_section(REIDENTIFIED, {k: getattr(THESIS, k) for k in REIDENTIFIED}, REIDENTIFIED_AGAINST)]
+    if fits:
+        extra.append(fit_section(fits))
 
     header = {"powerstroke": meta["powerstroke"], "parameters": params.name}
     with Outputs() as out:  # each file beside its target first; all moved into place, or none
@@ -94,9 +108,9 @@ def reproduce(out_dir: Path, params: ParameterSet = THESIS, figures=None, progre
         meta["computed in"] = f"{time.perf_counter() - start:.1f} s (figures, checks and fits, before writing)"
         rows = check_rows(results)  # one table for both writers
         out.write(folder / CHECK_TABLE, lambda tmp: write_checks_csv(tmp, rows))
-        out.write(folder / REPORT, lambda tmp: write_report(tmp, built, rows, meta, [fit_section(fits)] if fits else []))
+        out.write(folder / REPORT, lambda tmp: write_report(tmp, built, rows, meta, extra))
     written = sorted(out.written)
-    return Reproduction(tuple(built), tuple(results), tuple(written), time.perf_counter() - start)
+    return Reproduction(tuple(built), results, tuple(rows), tuple(written), time.perf_counter() - start)
 
 
 #: the models of the checks beyond the thesis (validation/twitch.py, validation/series.py)

@@ -23,18 +23,21 @@ from scipy.optimize import brentq
 
 from ..analysis.transients import SETTLING_BAND, oscillation, rise_time, x_bar_return_time
 from ..data import fhs_feature
-from ..errors import NumericalError
+from ..errors import NumericalError, OutsideModelError
 from ..experiments import (LINEAR_STEPS_NM, activation, floor_intercept, isovelocity, length_step, load_clamp,
                            t1_chord_ratio, tetanus)
 from ..model.isometric import isometric_constants
 from ..model.steady import steady_state
 from ..parameters import THESIS, ParameterSet
 from ..models.thesis.kernels import N_S
-from .check import ABOUT, Check, half_unit, on_figure
+from .check import ABOUT, Check, about, half_unit, on_figure
 
 FHS = "Ford, Huxley & Simmons 1977"
 SMALL_STEPS_NM = (-2.0, -1.0, 1.0, 2.0)
-RELEASES_NM = (-2.0, -3.0, -4.0)  #: the "small releases" whose phase 2 is checked
+SMALL_STRETCHES_NM = (1.0, 2.0)  #: the stretches of SMALL_STEPS_NM (line 639 speaks of stretches only)
+RELEASES_NM = (-1.0, -2.0, -3.0, -4.0)  #: the small releases whose phase 2 is checked: every release of 1-4 nm
+LADDER_NM = tuple(float(a) for a in np.arange(-14.0, 4.01, 0.5) if a != 0.0)  #: FHS 1977 Fig. 13's range
+
 FIG_5_9_LOADS = (1.3, 1.2, 1.1, 0.4, 0.3, 0.2, 0.1)
 LOAD_STEP_LOADS = (0.4, 0.8, 1.2, 1.4)
 ISOVELOCITY_SPEEDS = (-0.95, -0.5, -0.1, 0.1, 0.5, 1.0)  #: [V_m], + = stretch
@@ -44,6 +47,8 @@ RAMP_RISE_MS = 400.0  #: at least 9 time constants 1/(F + G) at every one of tho
 T1_SLOPE_DURATIONS = (1.0, 0.2, 0.1, 0.01)  #: [ms] Figs. 5.3, 5.1, 5.3 and 5.6, slowest first
 STEP_DURATIONS_MS = (0.0, 3.0, 4.5)  #: the load changes of the thesis: steps (Fig. 5.7), 3 ms and 4.5 ms ramps
 FIG_5_7_VISCOSITY = 0.016  #: [T0/V_m] of Fig. 5.7's ramps (dotted lines); Fig. 5.9 has none
+#: [T0/V_m] from none to Fig. 5.7's, evenly: "greater viscosity" read over the range, not its two ends
+VISCOSITIES = tuple(float(v) for v in np.linspace(0.0, FIG_5_7_VISCOSITY, 5))
 SHARES = (0.0, 0.34, 1.0)  #: shares of the force change carried by k, around the thesis's 34%
 HEAD_MASS_KG = 160e3 * 1.66053906660e-27  #: 160 kDa (Sec. 5.1.2, Squire 1986), in kg
 EDMAN_Q10_V0 = (2.67, 0.07)  #: Edman 1979, 2-12 C (shared/data/README.md): Q10 of V0 +/- SE
@@ -64,9 +69,9 @@ def _extreme(which, key, amplitudes):
 
 
 def _T2_over_T1_change(p):
-    """max over the small 0.2 ms steps of |T2 - 1| / |T1 - 1| (T relative to the isometric tension)."""
+    """max over the small 0.2 ms stretches of |T2 - 1| / |T1 - 1| (T relative to the isometric tension)."""
     ratios = []
-    for a in SMALL_STEPS_NM:
+    for a in SMALL_STRETCHES_NM:
         d = length_step(a, 0.2, params=p)[0]
         ratios.append(abs(d["T2"] - 1.0) / abs(d["T1"] - 1.0))
     return float(max(ratios))
@@ -82,12 +87,18 @@ def _T1_slope_difference(p):
 
 
 def _T2_versus_T1_change(p):
-    """max over the small steps of |dT2| - |dT1| between 1 ms and 0.2 ms steps (< 0: T2 changes less)."""
-    gaps = []
-    for a in SMALL_STEPS_NM:
-        slow, fast = length_step(a, 1.0, params=p)[0], length_step(a, 0.2, params=p)[0]
-        gaps.append(abs(slow["T2"] - fast["T2"]) - abs(slow["T1"] - fast["T1"]))
-    return float(max(gaps))
+    """The largest change of T2 between 1 ms and 0.2 ms steps over the largest change of T1, over FHS Fig. 13's
+    range of steps (LADDER_NM; Figs. 5.1 and 5.3 plot the same range). A step whose run leaves the model
+    (OutsideModelError) at either duration is left out, as the figures leave it out."""
+    dT1, dT2 = [], []
+    for a in LADDER_NM:
+        try:
+            slow, fast = length_step(a, 1.0, params=p)[0], length_step(a, 0.2, params=p)[0]
+        except OutsideModelError:
+            continue
+        dT1.append(abs(slow["T1"] - fast["T1"]))
+        dT2.append(abs(slow["T2"] - fast["T2"]))
+    return float(max(dT2) / max(dT1))
 
 
 def _stretch_T1_steepening(p):
@@ -215,25 +226,28 @@ def _sides(loads):
     return [sorted([x for x in loads if x < 1.0], reverse=True), sorted(x for x in loads if x > 1.0)]
 
 
-def _swing_grows_with_size(conditions):
-    """min over consecutive loads on each side of the increase of the swing with |1 - load|."""
+def _swing_grows_with_size(*conditions):
+    """min over the conditions and over consecutive loads on each side of the increase of the swing with
+    |1 - load|."""
     def compute(p):
         diffs = []
-        for side in _sides(LOAD_CONDITIONS[conditions][0]):
-            swings = [_swing(conditions, load, p) for load in side]
-            diffs += [b - a for a, b in zip(swings, swings[1:])]
+        for name in conditions:
+            for side in _sides(LOAD_CONDITIONS[name][0]):
+                swings = [_swing(name, load, p) for load in side]
+                diffs += [b - a for a, b in zip(swings, swings[1:])]
         return float(min(diffs))
     return compute
 
 
-def _swing_grows_with_speed(conditions):
-    """min over the loads of the conditions of the fall of the swing from a step to a 3 ms to a
+def _swing_grows_with_speed(*conditions):
+    """min over the conditions and their loads of the fall of the swing from a step to a 3 ms to a
     4.5 ms change (a lost fibre swings without bound and counts as the largest)."""
     def compute(p):
         diffs = []
-        for load in LOAD_CONDITIONS[conditions][0]:
-            swings = [_swing(conditions, load, p, ramp_ms=d) for d in STEP_DURATIONS_MS]
-            diffs += [a - b for a, b in zip(swings, swings[1:]) if np.isfinite(b)]
+        for name in conditions:
+            for load in LOAD_CONDITIONS[name][0]:
+                swings = [_swing(name, load, p, ramp_ms=d) for d in STEP_DURATIONS_MS]
+                diffs += [a - b for a, b in zip(swings, swings[1:]) if np.isfinite(b)]
         return float(min(diffs))
     return compute
 
@@ -248,28 +262,30 @@ def _settling(conditions, load, p, **changes):
 
 
 def _viscosity_speeds_settling(p):
-    """max over the loads of Fig. 5.9 and of Fig. 5.7's ramps of settle(0.016 T0/V_m) - settle(none)
-    [ms], over the loads that settle with viscosity (both never: the thesis says oscillation can
-    persist with viscosity)."""
+    """max over the loads of Fig. 5.9 and of Fig. 5.7's ramps, and over consecutive VISCOSITIES, of the
+    increase of the settling time [ms] with viscosity, at each load that settles at every viscosity (one
+    that never settles is left out: the thesis says oscillation can persist with viscosity)."""
     diffs = []
     for conditions in ("5.9", "5.7 ramps"):
         for load in LOAD_CONDITIONS[conditions][0]:
-            with_, without = (_settling(conditions, load, p, viscosity=v) for v in (FIG_5_7_VISCOSITY, 0.0))
-            if np.isfinite(with_):
-                diffs.append(with_ - without)
+            times = [_settling(conditions, load, p, viscosity=v) for v in VISCOSITIES]
+            if all(np.isfinite(times)):
+                diffs += [b - a for a, b in zip(times, times[1:])]
     return float(max(diffs))
 
 
-def _longer_fibre_slides_slower(conditions):
-    """max over the loads of the conditions of peak |v_a| at 50 mm minus at 10 mm [nm/ms] (< 0: slower)."""
+def _longer_fibre_slides_slower(*conditions):
+    """max over the conditions and their loads of peak |v_a| at 50 mm minus at 10 mm [nm/ms] (< 0: slower)."""
     def compute(p):
         diffs = []
-        for load in LOAD_CONDITIONS[conditions][0]:
-            peaks = []
-            for mm in (10.0, 50.0):
-                r = _load_change(conditions, load, p, muscle_length_mm=mm)
-                peaks.append(float("inf") if r is None else float(np.max(np.abs(r.velocity[r.t > r.segments[-1].t0]))))
-            diffs.append(peaks[1] - peaks[0])
+        for name in conditions:
+            for load in LOAD_CONDITIONS[name][0]:
+                peaks = []
+                for mm in (10.0, 50.0):
+                    r = _load_change(name, load, p, muscle_length_mm=mm)
+                    peaks.append(float("inf") if r is None else
+                                 float(np.max(np.abs(r.velocity[r.t > r.segments[-1].t0]))))
+                diffs.append(peaks[1] - peaks[0])
         return float(max(diffs))
     return compute
 
@@ -432,9 +448,29 @@ SC1_EDMAN = ("Sc1 = 1.65 is a Q10 of 2.02; Edman's Q10 of V0, 2.67 +/- 0.07, giv
 SC2_EDMAN = ("Sc2 = 1.5 is a Q10 of 1.77; Edman's Q10 of tetanic force, 1.24 +/- 0.01, gives 1.165 +/- 0.007. The "
              "thesis names no source")
 
-#: why a feature is a consistency check of a fit (kind "identity"), not a reproduced fact
-FITTED_02 = "; fitted: the thesis identified phi on FHS's 0.2 ms T1 and T2 curves (line 1242)"
-FITTED_PHI = "; fitted: A92, A94, A95_low were identified on this feature (decoding record section 11)"
+BY_SC1 = ("Identity of construction: Sc1 = 1.65 > 1 multiplies F, G and theta_dot (line 1350), so every time scale "
+          "of the recovery and of activation shrinks with warming; the sign follows from the input's")
+PHASE2_SHORT = ("1.09 ms after a 1 nm release (2.21, 3.08, 3.74 ms after 2, 3, 4 nm): phase 2 grows with the release "
+                "(x_bar has further to climb back at -v*(x_bar)) and falls below FHS's 2 ms for the smallest")
+PHASE2_PRINTED = ("7.16 ms with the printed A92, A94, A95_low: x_bar rises during the stretch and its recovery "
+                  "is held back by the bound on D (decoding record sections 11, 13)")
+CHORD_PRINTED = {1.0: "0.61 with the printed A92, A94, A95_low: a stretch is much less stiff than a release "
+                      "(decoding record section 11)",
+                 2.0: "0.43 with the printed A92, A94, A95_low (decoding record section 11)"}
+T2_DURATION = ("1.25: T2 changes by up to 0.435 T0 (after a 7.5 nm release), T1 by up to 0.348 T0 (5 nm): a "
+               "7.5 nm release reaches the floor in 0.2 ms and ends in the isotonic state there (T2 0.1 T0), while "
+               "in 1 ms it does not (decoding record section 12); 1.26 with the printed A92, A94, A95_low")
+VISCOSITY_SETTLING = ("+4.34 ms: at 0.4 T0 (Fig. 5.9's conditions) the fibre settles in 9.75 ms at 0.008 T0/V_m and "
+                      "14.09 ms at 0.012; from none to 0.016 it does fall, 32.0 to 10.4 ms")
+VISCOSITY_SETTLING_PRINTED = ("+0.03 ms: at 1.4 T0 (Fig. 5.7's ramps) 0.48 ms at 0.012 T0/V_m and 0.51 ms at 0.016, "
+                              "within the settling band's resolution of a near-settled record")
+STEEPENING_PRINTED = ("T1 - T0 after +1 nm is 0.108, 0.084, 0.073, 0.283 T0 for 1, 0.2, 0.1, 0.01 ms steps: with the "
+                      "printed A92, A94, A95_low x_bar rises less in a faster stretch down to 0.1 ms")
+
+#: why a feature is a consistency check of a fit (kind "fitted"), not a reproduced fact
+FITTED_02 = "; fitted: the thesis identified phi on FHS's 0.2 ms T1 and T2 curves (Fig. 13, line 1242)"
+FITTED_PHI = ("; a feature powerstroke re-identified A92, A94, A95_low on (decoding record section 11): fitted under "
+              "thesis-reidentified")
 CHORD_FAILS = ("0.81: a stretch of 2 nm is 19 % less stiff than a release of 2 nm; the fit of phi reached 0.81 and "
                "1.09 (+/-1 nm) with the features weighed at 25 % (decoding record section 11)")
 
@@ -488,13 +524,15 @@ DYNAMIC_CHECKS: tuple[Check, ...] = (
               "thesis Sec. 5.2", "'a 200 ms rise time', one significant figure: +/-50 ms. The fraction counted as risen is not stated; 90% is "
               "the usual one (t80 = 137 and t95 = 313 ms fall outside). A fitted target: A90, A91 'were chosen to "
               "match' it, though in powerstroke Eq. 5.5 hardly moves it (233.5 ms without)",
-              kind="identity", where="line 1218"),
-        Check("x_bar goes from 0 to x_bar_0 after activation [ms]", 3.0, _tetanus_x_bar_time, ABOUT * 3.0, "abs",
-              "thesis Sec. 5.3.1", "'about 3 ms' while N_s takes about 200 ms; 'about': within 10 %",
+              kind="fitted", where="line 1218"),
+        Check("x_bar goes from 0 to x_bar_0 after activation [ms]", 3.0, _tetanus_x_bar_time, about("3") * 3.0, "abs",
+              "thesis Sec. 5.3.1", "'about 3 ms' while N_s takes about 200 ms; 'about': half a unit of '3', "
+              "+/-0.5 ms (validation.check.about)",
               known_failure=CLIMB, where="line 1278"),
         Check("N_s settles within 2% of N_s0 after activation from rest [ms]", 200.0, _N_s_settle_after_activation(),
-              ABOUT * 200.0, "abs", "thesis Sec. 5.3.1",
-              "'about 200 ms': within 10 %; the same run as the x_bar climb (x_bar 'from zero'); "
+              about("200") * 200.0, "abs", "thesis Sec. 5.3.1",
+              "'about 200 ms': half a unit of '200', +/-50 ms, as the bare '200 ms' of the rise time (validation."
+              "check.about); the same run as the x_bar climb (x_bar 'from zero'); "
               "settled as the package reads it (analysis.transients.SETTLING_BAND)",
               known_failure=N_S_SETTLE, where="line 1278"),
         Check("90% rise time falls from 0 to 0.1 to 0.5 V_m stretch [ms] >", 0.0, _rise_ordering(+1), 0, "min",
@@ -507,53 +545,60 @@ DYNAMIC_CHECKS: tuple[Check, ...] = (
     # --- Fig. 5.1: T1 and T2 for 0.2 ms steps ---
     *on_figure("5.1",
         Check("release at which T1 reaches zero, 0.2 ms steps [nm]", T1_ZERO_02, lambda p: floor_intercept(0.2, p),
-              half_unit("6"), "abs", FHS_DATA, T1_ZERO_6 + FITTED_02, known_failure=T1_ZERO_6_FAILS, kind="data",
-              where="line 1200; ford1977_features.csv t1_zero_release 0.2"),
-        Check("max over |step| <= 2 nm of |T2 - T0| / |T1 - T0|, 0.2 ms <=", 1 - ABOUT, _T2_over_T1_change, 0, "max",
-              FHS, "T2 'much less dependent on the size of the length change than T1' (the thesis on FHS, line 639) "
-              "and near T0 for small steps; 'much less': a change of more than 10 %" + FITTED_02, kind="data",
-              where="line 639"),
+              half_unit("6"), "abs", FHS_DATA, T1_ZERO_6 + FITTED_02, known_failure=T1_ZERO_6_FAILS, kind="fitted",
+              refit_feature=True, where="line 1200; ford1977_features.csv t1_zero_release 0.2"),
+        Check("max over 1-2 nm stretches of |T2 - T0| / |T1 - T0|, 0.2 ms <=", 1 - ABOUT, _T2_over_T1_change, 0,
+              "max", "thesis Sec. 3 (its conceptual model, on stretches)",
+              "'unlike shortening ramps, ... T2 would be much less dependent on the size of the length change than "
+              "T1' (line 639): said of stretches, so checked on stretches; 'much less': a change of more than 10 %"
+              + FITTED_02, kind="fitted", refit_feature=True, where="line 639"),
         *(Check(f"T1 chord slope, +{a:g} nm over -{a:g} nm steps, 0.2 ms", T1_LINEAR[0],
                 (lambda p, a=a: t1_chord_ratio(a, 0.2, p)), ABOUT, "abs", FHS_DATA,
                 "'T1 nearly linear for small steps': 'nearly' within 10 %. The fit of phi weighs this feature by "
-                "the data file's 25 %" + FITTED_PHI, known_failure=CHORD_FAILS if a == 2.0 else "", kind="data",
+                "the data file's 25 %" + FITTED_02 + FITTED_PHI, known_failure=CHORD_FAILS if a == 2.0 else "",
+                known_failure_printed=CHORD_PRINTED[a], kind="fitted", refit_feature=True,
                 where="line 390; ford1977_features.csv t1_chord_ratio")
           for a in LINEAR_STEPS_NM),
         Check(f"T2 after a {T2_ZERO_RELEASE:g} nm release, 0.2 ms [T0] <", T2_ABOUT_ZERO, _step(-T2_ZERO_RELEASE), 0,
-              "max", FHS_DATA, "'T2 and N_s are near zero' (line 1306), read as below 0.1 T0; " + T2_FLOOR_STATE,
-              kind="data", where="line 1306; data/ford1977_features.csv t2_zero_release"),
+              "max", FHS_DATA, "'T2 and N_s are near zero' (line 1306), read as below 0.1 T0; " + T2_FLOOR_STATE
+              + FITTED_02, kind="fitted", refit_feature=True,
+              where="line 1306; data/ford1977_features.csv t2_zero_release"),
         Check(f"N_s when T2 is read, {T2_ZERO_RELEASE:g} nm release, 0.2 ms [N_s0] <", T2_ABOUT_ZERO,
               _N_s_at_T2(-T2_ZERO_RELEASE), 0, "max", "thesis Sec. 5.3.1",
               "'T2 and N_s are near zero' (line 1306), 'near zero' read as for T2: below 0.1 of its isometric value",
               where="line 1306"),
         Check("smallest release after which T2 is about zero, 0.2 ms steps [nm]", T2_ZERO_RELEASE,
               _first_release_with_T2_about_zero, T2_ZERO_TOL, "abs", FHS_DATA,
-              "FHS's T2 falls to about zero near 13-14 nm (the feature's +/-0.5 nm); 'about zero' read as 0.1 T0",
-              known_failure=T2_ZERO_EARLY, kind="data", where="line 1306; data/ford1977_features.csv t2_zero_release"),
+              "FHS's T2 falls to about zero near 13-14 nm (the feature's +/-0.5 nm); 'about zero' read as 0.1 T0"
+              + FITTED_02, known_failure=T2_ZERO_EARLY, kind="fitted",
+              where="line 1306; data/ford1977_features.csv t2_zero_release"),
     ),
     # --- Fig. 5.2: time courses of 0.2 ms steps ---
     *on_figure("5.2",
-        Check("phase 2 after 2-4 nm releases [ms] >=", PHASE2[0], _extreme("min", "phase2_duration", RELEASES_NM), 0,
-              "min", FHS_DATA, "FHS abstract: phase 2 lasts 2-5 ms", kind="data",
-              where="ford1977_features.csv phase2_min"),
-        Check("phase 2 after 2-4 nm releases [ms] <=", PHASE2[1], _extreme("max", "phase2_duration", RELEASES_NM), 0,
-              "max", FHS_DATA, "FHS abstract: phase 2 lasts 2-5 ms", kind="data",
-              where="ford1977_features.csv phase2_max"),
+        Check("phase 2 after 1-4 nm releases [ms] >=", PHASE2[0], _extreme("min", "phase2_duration", RELEASES_NM), 0,
+              "min", FHS_DATA, "FHS abstract: phase 2 lasts 2-5 ms; every small release, 1-4 nm" + FITTED_PHI,
+              kind="data", refit_feature=True, known_failure=PHASE2_SHORT, where="ford1977_features.csv phase2_min"),
+        Check("phase 2 after 1-4 nm releases [ms] <=", PHASE2[1], _extreme("max", "phase2_duration", RELEASES_NM), 0,
+              "max", FHS_DATA, "FHS abstract: phase 2 lasts 2-5 ms; every small release, 1-4 nm" + FITTED_PHI,
+              kind="data", refit_feature=True, where="ford1977_features.csv phase2_max"),
         Check("phase 2 after a 2 nm stretch [ms] >=", PHASE2[0], _step(2.0, key="phase2_duration"), 0, "min", FHS_DATA,
-              STRETCH_RECOVERY + FITTED_PHI, kind="data", where="ford1977_features.csv phase2_min"),
+              STRETCH_RECOVERY + FITTED_PHI, kind="data", refit_feature=True, where="ford1977_features.csv phase2_min"),
         Check("phase 2 after a 2 nm stretch [ms] <=", PHASE2[1], _step(2.0, key="phase2_duration"), 0, "max", FHS_DATA,
-              STRETCH_RECOVERY + "; with the printed A92, A94, A95_low it is 7.2 ms (decoding record section 11)"
-              + FITTED_PHI, kind="data", where="ford1977_features.csv phase2_max"),
+              STRETCH_RECOVERY + FITTED_PHI, kind="data", refit_feature=True, known_failure_printed=PHASE2_PRINTED,
+              where="ford1977_features.csv phase2_max"),
     ),
     # --- Fig. 5.3: 1 ms and 0.1 ms steps ---
     *on_figure("5.3",
         Check("release at which T1 reaches zero, 0.1 ms steps [nm]", T1_ZERO_01, lambda p: floor_intercept(0.1, p),
-              ABOUT * T1_ZERO_01, "abs", FHS_DATA, T1_ZERO, kind="data",
+              about("4") * T1_ZERO_01, "abs", FHS_DATA, T1_ZERO + FITTED_PHI, kind="data", refit_feature=True,
               where="line 1292; ford1977_features.csv t1_zero_release 0.1"),
         Check("T1 slope, 1 ms minus 0.2 ms steps [T0/nm] <", 0.0, _T1_slope_difference, 0, "max", FHS,
               "T1 is flatter for slower steps (FHS Fig. 19 as the thesis reads it)", kind="data", where="line 1278"),
-        Check("max over |step| <= 2 nm of |dT2| - |dT1|, 1 vs 0.2 ms [T0] <", 0.0, _T2_versus_T1_change, 0, "max",
-              FHS, "T2 is nearly independent of step speed; T1 is not", kind="data", where="line 1278"),
+        Check("largest change of T2 / of T1 from 0.2 to 1 ms steps, -14 to +4 nm <=", 1 - ABOUT, _T2_versus_T1_change,
+              0, "max", "thesis Sec. 5.3.1", "'T2 is much less sensitive to the change in duration than T1' (line "
+              "1290; FHS Fig. 19, line 1278): over the steps of Figs. 5.1 and 5.3 (FHS Fig. 13's range); 'much "
+              "less': the largest change of T2 more than 10 % below that of T1", known_failure=T2_DURATION,
+              where="lines 1278, 1290"),
     ),
     # --- Fig. 5.6: 0.01 ms steps ---
     *on_figure("5.6",
@@ -563,27 +608,26 @@ DYNAMIC_CHECKS: tuple[Check, ...] = (
         Check("T1 - T0 after +1 nm grows from 1 to 0.2 to 0.1 to 0.01 ms steps [T0] >", 0.0, _stretch_T1_steepening, 0,
               "min", "thesis Sec. 5.3.1",
               "'the slope of T1 ... becomes steeper as the duration decreases': an ordering over the thesis's "
-              "durations, on the stretch side (releases in 0.01 ms reach the floor)", where="line 1304"),
+              "durations, on the stretch side (releases in 0.01 ms reach the floor)", known_failure_printed=STEEPENING_PRINTED,
+              where="line 1304"),
     ),
     # --- Figs. 5.7-5.9: load changes (Sec. 5.3.2) ---
     *on_figure("5.7",
-        Check("swing after a load change grows with its size, Fig. 5.7 ramps [T0] >", 0.0,
-              _swing_grows_with_size("5.7 ramps"), 0, "min", "thesis Sec. 5.3.2",
+        Check("swing after a load change grows with its size, Fig. 5.7 ramps and Fig. 5.9 [T0] >", 0.0,
+              _swing_grows_with_size("5.7 ramps", "5.9"), 0, "min", "thesis Sec. 5.3.2",
               "'the greater the change in the external load ... the more dramatic the oscillation': the first-"
-              "quarter peak-to-peak ordered by |1 - load| on each side (the steps' mass follows the load, so size "
-              "and mass are not apart there)", where="line 1314"),
-        Check("swing falls from a step to 3 ms to 4.5 ms load changes, Fig. 5.7 ramps [T0] >", 0.0,
-              _swing_grows_with_speed("5.7 ramps"), 0, "min", "thesis Sec. 5.3.2",
-              "'... and the faster it occurs, the more dramatic': an ordering over the thesis's durations",
+              "quarter peak-to-peak ordered by |1 - load| on each side, under every condition where the load alone "
+              "changes (the steps' mass follows the load, so size and mass are not apart there)",
+              known_failure=SIZE_5_9, where="line 1314"),
+        Check("swing falls from a step to 3 ms to 4.5 ms load changes, Figs. 5.7 and 5.9 [T0] >", 0.0,
+              _swing_grows_with_speed(*LOAD_CONDITIONS), 0, "min", "thesis Sec. 5.3.2",
+              "'... and the faster it occurs, the more dramatic': an ordering over the thesis's durations, under "
+              "each of its three sets of conditions", known_failure=SPEED_5_9, known_failure_printed="",
               where="line 1314"),
-        Check("peak sliding speed, 50 mm minus 10 mm, Fig. 5.7 steps [nm/ms] <", 0.0,
-              _longer_fibre_slides_slower("5.7 steps"), 0, "max", "thesis Sec. 5.3.2",
-              "'with longer muscle lengths, filament sliding velocity will be lower': a sign, at each load",
-              where="line 1314"),
-        Check("peak sliding speed, 50 mm minus 10 mm, Fig. 5.7 ramps [nm/ms] <", 0.0,
-              _longer_fibre_slides_slower("5.7 ramps"), 0, "max", "thesis Sec. 5.3.2",
-              "'with longer muscle lengths, filament sliding velocity will be lower': a sign, at each load",
-              known_failure=LENGTH_5_7_RAMPS, where="line 1314"),
+        Check("peak sliding speed, 50 mm minus 10 mm, Figs. 5.7 and 5.9 [nm/ms] <", 0.0,
+              _longer_fibre_slides_slower(*LOAD_CONDITIONS), 0, "max", "thesis Sec. 5.3.2",
+              "'with longer muscle lengths, filament sliding velocity will be lower': a sign, at each load of each "
+              "of the thesis's three sets of conditions", known_failure=LENGTH_5_7_RAMPS, where="line 1314"),
     ),
     *on_figure("5.9",
         Check("loads of Fig. 5.9 that oscillate without settling >=", 1.0, _persistent_count, 0, "min",
@@ -597,15 +641,11 @@ DYNAMIC_CHECKS: tuple[Check, ...] = (
               "tension 'oscillating around the final value of the new external load' for every load of Fig. 5.9. "
               "Eq. 5.5 decides it: without its reduction of G (A90 = A91 = 0) the fibre is lost at 0.1-0.4 T0 "
               "(3 of 7 held; tests/test_validation_dynamic.py)", where="line 1312; Eq. 5.5"),
-        Check("swing after a load change grows with its size, Fig. 5.9 [T0] >", 0.0, _swing_grows_with_size("5.9"), 0,
-              "min", "thesis Sec. 5.3.2", "as for Fig. 5.7's ramps", known_failure=SIZE_5_9, where="line 1314"),
-        Check("swing falls from a step to 3 ms to 4.5 ms load changes, Fig. 5.9 [T0] >", 0.0,
-              _swing_grows_with_speed("5.9"), 0, "min", "thesis Sec. 5.3.2", "as for Fig. 5.7's ramps",
-              known_failure=SPEED_5_9, where="line 1314"),
-        Check("settling with 0.016 T0/V_m minus without, Figs. 5.9 and 5.7 ramps [ms] <=", 0.0,
-              _viscosity_speeds_settling, 0, "max", "thesis Sec. 5.3.2",
-              "'greater viscosity produces faster damping': never slower, at each load that settles, between the "
-              "thesis's two viscosities", where="line 1314"),
+        Check("largest increase of the settling time with viscosity, 0 to 0.016 T0/V_m, Figs. 5.9 and 5.7 ramps "
+              "[ms] <=", 0.0, _viscosity_speeds_settling, 0, "max", "thesis Sec. 5.3.2",
+              "'greater viscosity produces faster damping': never slower from one viscosity to the next greater, "
+              "over five from none to Fig. 5.7's 0.016, at each load that settles at all five",
+              known_failure=VISCOSITY_SETTLING, known_failure_printed=VISCOSITY_SETTLING_PRINTED, where="line 1314"),
     ),
     # --- Fig. 5.10: load steps settle on the force-velocity relation ---
     *on_figure("5.10",
@@ -623,13 +663,15 @@ DYNAMIC_CHECKS: tuple[Check, ...] = (
               where="line 1362"),
         Check("phase 2 at 8.1 C minus at 1 C, 4 nm release [ms] <", 0.0, _warm_minus_cold("phase2_duration"), 0,
               "max", "FHS 1977 as the thesis quotes it", "'the duration of the recovery decreases as temperature "
-              "increases'", kind="data", where="line 390; line 1362"),
+              "increases'. " + BY_SC1, kind="identity", where="line 390; line 1362"),
         Check("90% tension rise time after activation, 8.1 C minus 1 C [ms] <", 0.0,
               _warm_minus_cold_activation(lambda T: _activation_rise(0.0, T)), 0, "max", "thesis Sec. 5.3.3",
-              "'a shorter rise time for tension development ... at higher temperatures': a sign", where="line 1346"),
+              "'a shorter rise time for tension development ... at higher temperatures': a sign. " + BY_SC1,
+              kind="identity", where="line 1346"),
         Check("N_s settling after activation, 8.1 C minus 1 C [ms] <", 0.0,
               _warm_minus_cold_activation(_N_s_settle_after_activation), 0, "max", "thesis Sec. 5.3.3",
-              "'... and a shorter period for stabilization of N_s': a sign", where="line 1346"),
+              "'... and a shorter period for stabilization of N_s': a sign. " + BY_SC1, kind="identity",
+              where="line 1346"),
     ),
     *on_figure("5.11",
         Check("Sc1 against Edman's Q10 of V0 over 1-8.1 C", 1.0, lambda p: p.Sc1 / _q10_scale(EDMAN_Q10_V0[0])(p),

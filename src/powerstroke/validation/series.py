@@ -116,7 +116,10 @@ SERIES_CHECKS: tuple[Check, ...] = tuple(replace(c, section=SECTION) for c in (
           f"minus 1 >", 0.0, _creep, 0, "min", "Gordon, Huxley & Julian 1966; Julian & Morgan 1979b (thesis line 643)",
           "tension 'creep': the fixed-end tension of a nonuniform fibre on the descending limb rises above what "
           "a segment held at the mean length develops (the extra tension comes from the stronger, shortening "
-          "sarcomeres); a sign", kind="data", where="line 643"),
+          "sarcomeres); a sign", kind="data", where="line 643",
+          known_failure_printed="-0.0006 with the printed A92, A94, A95_low (+0.0083 re-identified): the two "
+                                "sets differ only in Eq. 5.10's constants for x_bar above x_bar_0, which act in the "
+                                "half-sarcomeres that are stretched"),
     Check(f"fixed-end tetanus on the ascending limb ({ASCENDING_UM:g} um): sarcomere spread after {TETANUS_MS:g} ms "
           f"/ at the start <", 1.0, _spread_ratio(ASCENDING_UM), 0, "max",
           "Gordon, Huxley & Julian 1966 (the ascending limb); Morgan 1990",
