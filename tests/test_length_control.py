@@ -42,25 +42,35 @@ def assert_length_control_holds(protocol: Protocol, r=None):
         r = simulate(protocol, model="thesis_series")
     r = r or simulate(protocol, model="thesis_twitch" if protocol.activation is not None else None)
     slack = r.observables.get("slack", np.zeros(r.t.size, dtype=bool))  # the series model never goes slack
-    t, target = 0.0, 0.0
+    follow = protocol.floor_reading == "follow"
+    t, target, highest = 0.0, 0.0, 0.0  # highest: the longest the command has asked for since the fibre was taut
     for step in protocol.steps:
         t += step.duration + (step.recovery if isinstance(step, LengthStep) else 0.0)
         i = np.searchsorted(r.t, t + 1e-9) - 1  # the step's last sample
-        if isinstance(step, Activate):
-            target = 0.0  # activation from rest starts the length count at 0 (the runner resets the state)
-        elif isinstance(step, Ramp):
+        start = target
+        if isinstance(step, Ramp):
             target += step.velocity * step.duration
         elif isinstance(step, LengthStep):
             target += step.amplitude
         elif isinstance(step, LengthTrace):
+            highest = max(highest, start + max(step.length))
             target += step.length[-1]
         elif isinstance(step, LoadClamp):
-            target = r.length[i]  # no commanded length: the next command starts where the load left the fibre
+            target = highest = r.length[i]  # no commanded length: the next command starts where the load left it
             continue
+        # (an Activate keeps the length: activation at fixed length from where the fibre is)
+        highest = max(highest, start, target)
+        assert r.commanded_length[i] == pytest.approx(target, abs=LENGTH_TOL_NM), (step, r.t[i])
         if slack[i]:
-            assert r.length[i] - target > -LENGTH_TOL_NM, (step, r.length[i], target)  # longer, never shorter
+            assert not follow, "a fibre that follows its command is never slack"
+            # longer than commanded, never shorter; and never longer than any length commanded since it was taut
+            assert r.length[i] - target > -LENGTH_TOL_NM, (step, r.length[i], target)
+            assert r.length[i] <= highest + LENGTH_TOL_NM, (step, r.length[i], highest)
         else:
             assert r.length[i] == pytest.approx(target, abs=LENGTH_TOL_NM), (step, r.t[i])
+            highest = target
+    # a slack fibre never moves against a shortening command: it never lengthens while slack
+    assert np.all(r.velocity[slack] <= 1e-12), float(np.max(r.velocity[slack]))
     length_control = np.ones(r.t.size, dtype=bool)
     for seg in r.segments:
         if seg.load_controlled:
@@ -69,6 +79,8 @@ def assert_length_control_holds(protocol: Protocol, r=None):
     assert np.all(r.tension[shortening] / r.T0 >= protocol.tension_floor - FLOOR_TOL), \
         float(np.min(r.tension[shortening] / r.T0))
     assert np.all(r.tension[length_control] >= -FLOOR_TOL * r.T0)
+    # a slack fibre bears the floor while it shortens at it, and less (what its bridges bear) while it cannot
+    assert np.all(r.tension[slack] / r.T0 <= protocol.tension_floor + FLOOR_TOL)
     return r
 
 
@@ -234,3 +246,115 @@ def test_a_load_clamp_after_a_hold_starts_from_rest():
     assert r.velocity[i] == 0.0
     c = r.constants
     assert clamp.load[0] == pytest.approx(c.k * r.N_s[i] * r.x_bar[i] / c.T0, rel=1e-9)
+
+
+# --- a fibre that cannot bear the floor (issue 22) ---------------------------------------------------------------
+# Closed forms behind the values below: while slack the motor shortens at v_a = min((floor - k N_s x_bar)/A46, 0)
+# (section 14 of docs/thesis-decoding.md); a fibre whose bridges bear less than the floor has v_a = 0, so its length
+# stays exactly where the slack began (to rounding: 1e-9 nm) while the command goes on to velocity x duration.
+STILL_TOL_NM = 1e-9
+
+
+def _isometric_tension(**conditions) -> float:
+    """[T0] the steady isometric tension at these conditions, k N_s0 x_bar_0 / T0 (the model's start state, Sec. 4.5)."""
+    r = simulate(Protocol(steps=(Hold(0.01),), **conditions))
+    return float(r.tension[0] / r.T0)
+
+
+@pytest.mark.parametrize("pca, activate_ms, velocity, duration", [(9.0, 100.0, -0.5, 100.0), (7.0, 50.0, -1.0, 20.0)])
+def test_a_fibre_too_weak_for_the_floor_stays_where_it_is_under_a_shortening_command(pca, activate_ms, velocity,
+                                                                                     duration):
+    """The issue's cases: at pCa 9 and 7 the fibre bears less than the 1 % floor (isometric 1.5e-11 and 1.5e-3 T0),
+    so a shortening ramp leaves it slack where it was: length 0 (it ended at +671 and +132 nm when the floor drew
+    it out), the command at velocity x duration, and the tension at most the floor."""
+    assert _isometric_tension(pca=pca) < Protocol.tension_floor
+    protocol = Protocol(steps=(Activate(activate_ms), Ramp(velocity, duration)), pca=pca)
+    r = assert_length_control_holds(protocol)
+    assert r.slack[-1]
+    assert abs(r.length[-1]) < STILL_TOL_NM
+    assert r.commanded_length[-1] == pytest.approx(velocity * duration, abs=1e-9)
+    assert r.tension[-1] / r.T0 <= Protocol.tension_floor
+
+
+def test_a_floor_above_the_isometric_tension_leaves_the_fibre_where_it_is():
+    """pCa 6.5 holds 0.128 T0 isometrically; with the floor at 0.3 T0 (the fuzzed protocol of the issue ended 23.6 um
+    long) a release ramp leaves the fibre slack at its starting length, bearing its isometric tension."""
+    iso = _isometric_tension(pca=6.5)
+    assert iso < 0.3
+    protocol = Protocol(steps=(Hold(5.0), Ramp(-1.0, 50.0), Hold(20.0)), pca=6.5, tension_floor=0.3)
+    r = assert_length_control_holds(protocol)
+    assert abs(r.length[-1]) < STILL_TOL_NM
+    assert r.commanded_length[-1] == pytest.approx(-50.0, abs=1e-9)
+    # at rest and at its length the fibre stays in its isometric steady state (1e-6: the integrator's tolerance)
+    assert r.tension[-1] / r.T0 == pytest.approx(iso, rel=1e-6)
+
+
+def test_a_relaxed_fibre_taken_up_by_a_stretch_follows_it():
+    """Slack at rest (pCa 9) after a release of 20 nm, the fibre is taut again once a stretch brings the command back
+    to it: a ramp of +1 um/s for 30 ms ends at -20 + 30 = +10 nm, taut."""
+    protocol = Protocol(steps=(Hold(5.0), Ramp(-1.0, 20.0), Ramp(1.0, 30.0)), pca=9.0)
+    r = assert_length_control_holds(protocol)
+    assert not r.slack[-1]
+    assert r.length[-1] == pytest.approx(10.0, abs=LENGTH_TOL_NM)
+
+
+def _myosim_ramps_demo(hold_rows=100, ramp_rows=100, plateau_rows=200, dhsl=0.5, dt_s=0.001, pca=9.0) -> str:
+    """MATMyoSim's ramps/ramp_2 demo protocol (generate_triangle_protocol: 0.1 s before, a 0.1 s rise of 0.5 nm per
+    1 ms row, a 0.2 s plateau, the 0.1 s fall, 0.1 s after, Mode -2 (length control), pCa 9 throughout), written
+    out here row by row from that description."""
+    rows = ([0.0] * hold_rows + [dhsl] * ramp_rows + [0.0] * plateau_rows + [-dhsl] * ramp_rows + [0.0] * hold_rows)
+    return "dhsl\tdt\tMode\tpCa\n" + "".join(f"{d:g}\t{dt_s:g}\t-2\t{pca:g}\n" for d in rows)
+
+
+@pytest.mark.parametrize("floor_reading, end_nm", [("slack", 50.0), ("follow", 0.0)])
+def test_the_myosim_passive_stretch_release_demo_never_goes_beyond_its_command(floor_reading, end_nm):
+    """The ramps_ramp_2 demo at pCa 9 (it ended at +1,399 nm): the relaxed fibre follows the +50 nm stretch (taut),
+    then cannot bear the floor as the command returns: read as slack it stays at +50 nm (nothing in the thesis's
+    half-sarcomere pulls a relaxed fibre back), read as "follow" it ends at the command, 0 nm."""
+    from powerstroke.protocols.myosim import protocol_from_myosim
+
+    protocol = dataclasses.replace(protocol_from_myosim(_myosim_ramps_demo(), "ramp_2"), floor_reading=floor_reading)
+    r = assert_length_control_holds(protocol)
+    assert r.commanded_length[-1] == pytest.approx(0.0, abs=LENGTH_TOL_NM)  # +50 nm then -50 nm
+    assert r.length.max() == pytest.approx(50.0, abs=LENGTH_TOL_NM)
+    assert r.length[-1] == pytest.approx(end_nm, abs=LENGTH_TOL_NM)
+
+
+# --- Protocol.floor_reading = "follow" -------------------------------------------------------------------------
+@pytest.mark.parametrize("name", sorted(p.name for p in EXAMPLES.glob("*.toml")))
+def test_under_follow_every_example_protocol_ends_exactly_where_commanded(name):
+    protocol = dataclasses.replace(load_protocol(EXAMPLES / name), floor_reading="follow")
+    r = assert_length_control_holds(protocol)
+    length_control = np.ones(r.t.size, dtype=bool)
+    for seg in r.segments:
+        if seg.load_controlled:
+            length_control[(r.t >= seg.t0) & (r.t <= seg.t1)] = False
+    assert not r.observables.get("slack", np.zeros(1, dtype=bool)).any()  # never slack
+    if protocol.series is not None:
+        return  # the series model has no slack and no floored reading: it follows its command either way
+    # the reported tension is floored under length control
+    assert np.all(r.tension[length_control] / r.T0 >= protocol.tension_floor - 1e-12)
+
+
+@pytest.mark.parametrize("amplitude", [-8.0, -13.5])
+def test_under_follow_a_large_release_follows_its_command_with_x_bar_in_compression(amplitude):
+    """A 0.2 ms release of 8 or 13.5 nm (slack under the thesis's reading) ends exactly at its amplitude, at every
+    sample of the ramp at the quintic's commanded length; x_bar goes below 0 (not pinned) and the tension is
+    floored at 1 % T0."""
+    protocol = Protocol(steps=(Hold(1.0), LengthStep(amplitude, 0.2, 30.0)), floor_reading="follow")
+    r = assert_length_control_holds(protocol)
+    ramp = (r.t >= 1.0) & (r.t <= 1.2)
+    s = (r.t[ramp] - 1.0) / 0.2
+    expected = amplitude * s ** 3 * (10.0 - 15.0 * s + 6.0 * s * s)  # the quintic of Sec. 5.2, closed form
+    assert np.allclose(r.length[ramp], expected, atol=1e-9)
+    assert r.length[-1] == pytest.approx(amplitude, abs=1e-9)
+    assert r.x_bar.min() < 0.0
+    assert r.tension.min() / r.T0 == pytest.approx(Protocol.tension_floor, abs=1e-12)
+    assert r.stats["slack_entries"] == 0
+
+
+def test_floor_reading_is_validated_in_one_line():
+    from powerstroke.errors import InputError
+
+    with pytest.raises(InputError, match="floor_reading: expected one of 'slack', 'follow', got 'taut'"):
+        Protocol(steps=(Hold(1.0),), floor_reading="taut")

@@ -123,7 +123,7 @@ LOAD = dict(kind='"load_clamp"', load="0.8", duration='"200 ms"')
 @pytest.mark.parametrize(
     "text, key, fragment",
     [
-        ('[protocol]\nspeed = 1\n' + ACTIVATE, "protocol.speed", "unknown key; allowed: atp, name"),
+        ('[protocol]\nspeed = 1\n' + ACTIVATE, "protocol.speed", "unknown key; allowed: atp, floor_reading, name"),
         ('[protcol]\n' + ACTIVATE, "protcol", "unknown key; allowed: activation, protocol, series, step"),
         (_step(**RELEASE, amplitud='"-4 nm"'), "step[2].amplitud", "unknown key; allowed: amplitude"),
         (_step(**LOAD, weight="0.1"), "step[2].weight", "unknown key"),
@@ -260,3 +260,15 @@ def test_load_ramp_longer_than_the_clamp_is_refused(tmp_path):
     path.write_text(_step(**LOAD | {"ramp": '"400 ms"'}))
     with pytest.raises(InputError):
         load_protocol(path)
+
+
+def test_floor_reading_is_read_from_a_file_and_refused_in_one_line_if_unknown():
+    from powerstroke.protocols import protocol_from_dict
+
+    step = [{"kind": "activate", "duration": "400 ms"}]
+    assert protocol_from_dict({"protocol": {"floor_reading": "follow"}, "step": step}).floor_reading == "follow"
+    assert protocol_from_dict({"step": step}).floor_reading == "slack"  # the thesis's reading by default
+    with pytest.raises(InputError) as err:
+        protocol_from_dict({"protocol": {"floor_reading": "loose"}, "step": step})
+    assert str(err.value).count("\n") == 0
+    assert "protocol.floor_reading: expected one of 'slack', 'follow', got 'loose'" in str(err.value)

@@ -43,9 +43,11 @@ def _check_temperature(temperature: float) -> None:
 @lru_cache(maxsize=CACHE_SIZE)
 def length_step(amplitude_nm: float, duration_ms: float, recovery_ms: float = 40.0,
                 temperature_C: float | None = None, params: ParameterSet | None = None,
-                engine: str = "compiled", model: str | None = None) -> tuple[dict, SimulationResult]:
+                engine: str = "compiled", model: str | None = None,
+                floor_reading: str = "slack") -> tuple[dict, SimulationResult]:
     """One length step from the isometric tetanus: (T1/T2 analysis, the run), with ``model`` (a registry
-    name; default the thesis's) and ``params`` (None: the model's published set).
+    name; default the thesis's) and ``params`` (None: the model's published set). ``floor_reading``: how the
+    tension floor is read (Protocol.floor_reading: "slack", the thesis's, or "follow").
 
     T1 and T2 are relative to the isometric tension at the run's temperature, as the model reads them
     (Model.length_step_features: the thesis model's are Sec. 5.2's).
@@ -60,7 +62,8 @@ def length_step(amplitude_nm: float, duration_ms: float, recovery_ms: float = 40
     params = m.parameters if params is None else params
     temperature = _temperature(m, params, temperature_C)
     protocol = Protocol(steps=(Hold(HOLD_BEFORE_MS), LengthStep(amplitude_nm, duration_ms, recovery_ms)),
-                        name=f"{amplitude_nm:g} nm in {duration_ms:g} ms", temperature_C=temperature)
+                        name=f"{amplitude_nm:g} nm in {duration_ms:g} ms", temperature_C=temperature,
+                        floor_reading=floor_reading)
     r = simulate(protocol, params, engine=engine, model=m)
     T0_here = r.tension[0]  # isometric tension at this temperature
     d = m.length_step_features(r, HOLD_BEFORE_MS, HOLD_BEFORE_MS + duration_ms, amplitude_nm, T0_here)

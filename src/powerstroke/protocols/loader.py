@@ -30,7 +30,7 @@ from pathlib import Path
 from ..errors import InputError, ParameterError
 from ..units import to_internal
 from .myosim import looks_like_myosim, protocol_from_myosim
-from .schema import (HALF_SARCOMERE_NM, MUSCLE_LENGTH, REQUIRED, STEP_KINDS, LengthTrace, LoadClamp, Protocol,
+from .schema import (FLOOR_READINGS, HALF_SARCOMERE_NM, MUSCLE_LENGTH, REQUIRED, STEP_KINDS, LengthTrace, LoadClamp, Protocol,
                      SchemaError, Series, Spec, Activation, field_problem, specs)
 
 
@@ -45,7 +45,7 @@ def file_keys(cls) -> dict[str, tuple[str, Spec]]:
 
 
 #: keys that are not quantities
-_TEXT_KEYS = {Protocol: {"name"}, LengthTrace: {"file"}, Activation: {"times", "pca_steps"}}
+_TEXT_KEYS = {Protocol: {"name", "floor_reading"}, LengthTrace: {"file"}, Activation: {"times", "pca_steps"}}
 _TOP_LEVEL = {"activation", "series"}  #: a rule of the whole protocol on a table of its own is reported under that table
 #: a stimulus time in the [activation] table's ``times`` list
 STIMULUS_TIME = Spec("ms", "time of a stimulus from the protocol's start", "50 ms", bounds=(0.0, 1e7))
@@ -163,10 +163,13 @@ def protocol_from_dict(data: dict, origin: str = "<protocol>", base_dir: Path | 
     name = head.get("name", "")
     if not isinstance(name, str):
         r.fail("protocol.name", "must be a string")
+    floor_reading = head.get("floor_reading", "slack")
+    if floor_reading not in FLOOR_READINGS:
+        r.fail("protocol.floor_reading", f"expected one of {', '.join(map(repr, FLOOR_READINGS))}, got {floor_reading!r}")
     key_of = {name: key for key, (name, _) in keys.items()}
     activation = _activation(r, data["activation"]) if "activation" in data else None
     series = _series(r, data["series"]) if "series" in data else None
-    return r.build(Protocol, "protocol", dict(values, steps=steps, name=name, source=origin, activation=activation,
+    return r.build(Protocol, "protocol", dict(values, steps=steps, name=name, floor_reading=floor_reading, source=origin, activation=activation,
                                               series=series), key_of)
 
 

@@ -380,6 +380,16 @@ def stimulus_times_problem(times) -> str | None:
     return None
 
 
+#: Protocol.floor_reading's readings of the tension floor under length control, each with what it means
+FLOOR_READINGS = {
+    "slack": "a fibre whose tension falls to the floor while commanded to shorten goes slack: its tension is the "
+             "floor, it shortens at the speed that holds the floor (never lengthens: a fibre that cannot bear the "
+             "floor stays where it is) and takes up its slack when the command comes back to it (Sec. 5.2)",
+    "follow": "the fibre follows its command throughout; the reported tension is max(tension, floor), and x_bar "
+              "may go below 0 (elastic elements in compression, the third term of Eq. 5.9)",
+}
+
+
 @dataclass(frozen=True)
 class Protocol(_Declared):
     steps: tuple[Step, ...]
@@ -394,6 +404,11 @@ class Protocol(_Declared):
     #: [T0] the fibre never goes slack below this (Sec. 5.2)
     tension_floor: float = quantity("", "tension below which the fibre goes slack [T0]", "0.01",
                                     bounds=(0.0, 0.5), default=0.01)
+    #: how the tension floor is read under length control (FLOOR_READINGS): "slack" (default, the thesis's Sec. 5.2:
+    #: a fibre whose tension falls to the floor while commanded to shorten goes slack, isotonic at the floor, and
+    #: takes up the slack later) or "follow" (the fibre follows its command throughout; only the reported tension
+    #: is floored, and x_bar may go below 0)
+    floor_reading: str = "slack"
     source: str = field(default="", compare=False)
     #: stimuli driving a time-varying activation (None: constant calcium at ``pca``, the thesis's case)
     activation: Activation | None = None
@@ -411,6 +426,9 @@ class Protocol(_Declared):
                 raise SchemaError("Protocol", f"steps[{i}]", f"expected a step ({names}), got {step!r}")
         if not isinstance(self.name, str):
             raise SchemaError("Protocol", "name", "must be a string")
+        if self.floor_reading not in FLOOR_READINGS:
+            raise SchemaError("Protocol", "floor_reading", f"expected one of {', '.join(map(repr, FLOOR_READINGS))}, "
+                                                         f"got {self.floor_reading!r}")
         if self.activation is not None and not isinstance(self.activation, Activation):
             raise SchemaError("Protocol", "activation", f"expected an Activation or None, got {self.activation!r}")
         if self.series is not None and not isinstance(self.series, Series):

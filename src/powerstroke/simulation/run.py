@@ -185,6 +185,7 @@ def _spec(seg: Segment, floor: float, model) -> np.ndarray:
     spec[sc.FLOOR], spec[sc.RUNAWAY], spec[sc.STEP_INDEX] = floor, model.runaway_speed, seg.step_index
     # a length step's ramp (T1) and recovery (T2) are sampled on fixed grids
     spec[sc.GRID_DT], spec[sc.GRID_FINE], spec[sc.GRID_COARSE_DT] = seg.grid_dt, seg.grid_fine, seg.grid_coarse_dt
+    spec[sc.FLOOR_READING] = sc.READING_FOLLOW if seg.follow else sc.READING_SLACK
     if seg.load_controlled:
         spec[sc.KIND] = sc.KIND_LOAD
         spec[sc.LOAD_START], spec[sc.LOAD_END], spec[sc.LOAD_RAMP] = seg.load

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -40,6 +40,9 @@ class Segment:
     grid_dt: float = 0.0  #: > 0: samples on a fixed grid from t0 (and at events and t1) [ms] ...
     grid_fine: int = 0  #: ... every grid_dt for this many points (0: throughout), then every grid_coarse_dt
     grid_coarse_dt: float = 0.0
+    #: Protocol.floor_reading == "follow": under length control the fibre follows its command whatever its tension
+    #: (no slack, x_bar free below 0) and only the reported tension is floored (solvers.control.FLOOR_READING)
+    follow: bool = False
 
     @property
     def load_controlled(self) -> bool:
@@ -105,6 +108,8 @@ def build_segments(protocol: Protocol, V_m: float) -> list[Segment]:
             t += step.duration
         else:  # pragma: no cover - the loader admits no other kind
             raise TypeError(step)
+    if protocol.floor_reading == "follow":
+        segments = [replace(seg, follow=True) for seg in segments]
     return segments
 
 

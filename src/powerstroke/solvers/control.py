@@ -10,14 +10,19 @@ from .._jit import njit, njit_inline
 
 # --- the segment's float array --------------------------------------------------------------
 T_START, T_END, KIND, VELOCITY, AMPLITUDE, DURATION, LOAD_START, LOAD_END, LOAD_RAMP, MASS, VISCOSITY, FLOOR, \
-    RUNAWAY, STEP_INDEX, GRID_DT, GRID_FINE, GRID_COARSE_DT = range(17)
-SPEC_SIZE = 17
+    RUNAWAY, STEP_INDEX, GRID_DT, GRID_FINE, GRID_COARSE_DT, FLOOR_READING = range(18)
+SPEC_SIZE = 18
 #: GRID_DT > 0: samples on a fixed grid (and at events and the segment's end) instead of at the solver's
 #: steps, so that a sampled extreme (T1) or an interpolated crossing (T2) depends on the solution alone: it
 #: does not move with the step sequence when a parameter changes by a rounding error (a fit differentiates
 #: it) or the tolerances change (the batch engine). The grid is T_START + k GRID_DT for the first GRID_FINE
 #: points, then every GRID_COARSE_DT (GRID_FINE = 0: uniform).
 KIND_VELOCITY, KIND_QUINTIC, KIND_LOAD = 0.0, 1.0, 2.0  #: constant velocity, quintic step, load clamp
+#: FLOOR_READING, the reading of the tension floor under length control (Protocol.floor_reading): SLACK, a fibre
+#: whose tension falls to the floor while shortening goes slack (isotonic at the floor, the thesis's Sec. 5.2);
+#: FOLLOW, the fibre follows its command throughout and only the reported tension is floored (models without a
+#: slack follow their command either way)
+READING_SLACK, READING_FOLLOW = 0.0, 1.0
 
 
 @njit
@@ -31,6 +36,12 @@ def command(t, spec):
         s = tau / D
         return spec[AMPLITUDE] * 30.0 * s * s * (1.0 - s) ** 2 / D
     return spec[VELOCITY]
+
+
+@njit
+def follows(spec):
+    """Does a length-controlled segment follow its command whatever the tension (FLOOR_READING = FOLLOW)?"""
+    return spec[KIND] != KIND_LOAD and spec[FLOOR_READING] == READING_FOLLOW
 
 
 @njit

@@ -1,16 +1,26 @@
 """The thesis model's compiled hooks for the generic engine (solvers/engine.py; contract in
 docs/models.md): the half-sarcomere of chapter 5 in state (N_s, x_bar, slack, v_a, length).
 
-Length control: v_a is the commanded velocity while the fibre is taut. If the external tension
-falls to the floor (1% T0, Sec. 5.2) during a commanded shortening, the fibre goes slack: the
-tension is held at the floor, v_a = (floor - k N_s x_bar)/A46, and the slack (motor length minus
-commanded length) grows until the command catches up.
+Length control, floor read as slack (Protocol.floor_reading = "slack", the default): v_a is the
+commanded velocity while the fibre is taut. If the external tension falls to the floor (1% T0,
+Sec. 5.2) during a commanded shortening, the fibre goes slack: its motor shortens at the speed
+at which the tension is the floor, v_a = (floor - k N_s x_bar)/A46 (Eq. 3.3 with the viscous term
+of Sec. 4.5.2, solved for v_a), but never lengthens: a slack fibre whose bridges bear less than
+the floor at rest (relaxed, weakly activated, or a floor set above its isometric tension) has
+nothing pulling on it, so it stays where it is (v_a = 0) and its tension is what its bridges
+bear, k N_s x_bar < floor. The slack (motor length minus commanded length, >= 0) grows while the
+command shortens faster and is taken up when the command comes back to the fibre (an event);
+so a slack fibre never moves against its command nor beyond it (docs/thesis-decoding.md section 14).
+Length control, floor read as follow ("follow"): the fibre follows its command throughout, x_bar
+is free to go below 0 (the compression that Eq. 5.9's third term presumes), and only the
+reported tension is floored, max(k N_s x_bar + A46 v_a, floor).
 Load control: v_a is a state when the apparatus has mass (its acceleration from the net force);
 massless, v_a follows the load through the viscous term.
 x_bar is pinned at 0 while it would go negative (elastic elements do not go into compression,
-Sec. 5.1.2). Stiff stretches: the slack phases (v_a reacts within 0.01 ms), massless load clamps
-and light apparatus masses. The steady curve's kinks in x_bar (x_bar_0, A66's x_bar, the highest
-steady x_bar, and 0 while free) are where theta', hence D and dx_bar/dt, jump.
+Sec. 5.1.2), except under length control read as "follow". Stiff stretches: the slack phases (v_a
+reacts within 0.01 ms), massless load clamps and light apparatus masses. The steady curve's kinks
+in x_bar (x_bar_0, A66's x_bar, the highest steady x_bar, and 0 while free) are where theta',
+hence D and dx_bar/dt, jump.
 """
 
 from __future__ import annotations
@@ -21,7 +31,8 @@ import numpy as np
 
 from ..._jit import njit, njit_inline
 from ...model.transient import derivatives_at, tension
-from ...solvers.control import FLOOR, KIND, KIND_LOAD, MASS, RUNAWAY, VISCOSITY, command, load, record_common
+from ...solvers.control import (FLOOR, KIND, KIND_LOAD, MASS, RUNAWAY, VISCOSITY, command, follows, load,
+                                record_common)
 
 N_S, X_BAR, SLACK_LENGTH, V_A, LENGTH = range(5)  #: the state
 N_STATES = 5
@@ -43,13 +54,15 @@ ROWS = 15
 @njit
 def velocity(t, y, spec, c, slack):
     """v_a [nm/ms]: under load control a state (with mass) or the force balance (massless), under length
-    control the command, or while slack the floor's balance."""
+    control the command, or while slack the floor's balance k N_s x_bar + A46 v_a = floor [pN] (Eq. 3.3 with
+    Sec. 4.5.2's viscous term) for v_a, but never above 0: the floor is the apparatus's pull on a fibre that
+    shortens; a slack fibre that bears less than it at rest is not stretched by it (section 14)."""
     if spec[KIND] == KIND_LOAD:
         if spec[MASS] > 0.0:
             return y[V_A]
         return (load(t, spec) - c.k * y[N_S] * y[X_BAR] / c.T0) / (c.A46 / c.T0 + spec[VISCOSITY])
     if slack:
-        return (spec[FLOOR] - c.k * y[N_S] * y[X_BAR]) / c.A46
+        return min((spec[FLOOR] - c.k * y[N_S] * y[X_BAR]) / c.A46, 0.0)
     return command(t, spec)
 
 
@@ -67,6 +80,8 @@ def rhs_at(t, y, spec, c, mode, dy, aux, n_scale):
     slack = mode[SLACK] != 0
     pinned = mode[PINNED] != 0  # read once: a store to dy might alias mode for the compiler
     v = velocity(t, y, spec, c, slack)
+    # x_bar below 0 only under "follow" (never pinned there); the equations read it as at 0 (v* and theta' are
+    # constant below 0, Eq. 5.6's D = 1) but for Eq. 5.9's third term, whose theta' factor is 0 there
     r = derivatives_at(max(y[X_BAR], 0.0), y[N_S], v, c, n_scale)
     dy[N_S] = r.N_dot
     dy[X_BAR] = 0.0 if pinned else r.x_dot
@@ -93,6 +108,10 @@ def events(t, y, aux, spec, c, mode, g):
     """g[0], pin: x_bar reaching 0, or (pinned) x_dot turning positive. g[1]: under length control the
     tension reaching the floor during a commanded shortening, or (slack) the slack taken up; under load
     control minus the runaway test (stretched faster than spec[RUNAWAY] beyond the highest steady x_bar)."""
+    if follows(spec):  # the fibre follows its command: no pin, no slack
+        g[0] = 1.0
+        g[1] = 1.0
+        return
     g[0] = -aux[4] if mode[PINNED] != 0 else y[X_BAR]
     if spec[KIND] == KIND_LOAD:
         g[1] = -min(aux[0] - spec[RUNAWAY], y[X_BAR] - c.x_peak * c.x_scale)
@@ -162,6 +181,10 @@ def lifecycle(rhs, events):
         """A segment's start: x_bar at 0 but free to rise is not pinned; a slack fibre whose slack is exactly
         taken up here is taut; then as after an event."""
         nfev = 1
+        if follows(spec):  # "follow": x_bar free and the fibre taut throughout (the slack reading's flags dropped)
+            mode[PINNED] = 0
+            mode[SLACK] = 0
+            y[SLACK_LENGTH] = 0.0
         rhs(t, y, spec, c, mode, f0, aux0)
         if mode[PINNED] != 0:
             events(t, y, aux0, spec, c, mode, g)
@@ -256,7 +279,12 @@ def light_sample(t, y, spec, c, mode, aux):
 def record(B, n, t, y, aux, spec, c, mode):
     """Sample n (column n of B)."""
     slack = mode[SLACK] != 0
-    held = spec[FLOOR] if slack else tension(y[X_BAR], y[N_S], aux[0], c)
+    if slack:  # the floor while the motor shortens at it; a fibre that cannot bear it bears what its bridges do
+        held = spec[FLOOR] if aux[0] < 0.0 else tension(y[X_BAR], y[N_S], aux[0], c)
+    elif follows(spec):  # "follow": the tension reported is floored (the fibre itself may be in compression)
+        held = max(tension(y[X_BAR], y[N_S], aux[0], c), spec[FLOOR])
+    else:
+        held = tension(y[X_BAR], y[N_S], aux[0], c)
     record_common(B, n, t, spec, y[LENGTH], y[LENGTH] - y[SLACK_LENGTH], aux[0], held)
     for j in range(4):  # N_s, x_bar, the slack, v_a (the length is row 2)
         B[ROW_N_S + j, n] = y[j]

@@ -82,6 +82,7 @@ class ThesisModel(Model):
         if seg.load_controlled:
             # A load clamp has no commanded length to fall behind; its load starts from the tension held.
             mode[k.SLACK], y[k.SLACK_LENGTH] = 0, 0.0
+            y[k.X_BAR] = max(y[k.X_BAR], 0.0)  # after "follow" x_bar may be below 0; a load clamp pins it (Sec. 5.1.2)
             seg = replace(seg, load=(self.start_load(y, mode, c), seg.load[1], seg.load[2]))
             if seg.mass <= MASSLESS:
                 held = c.k * y[k.N_S] * y[k.X_BAR] / c.T0  # the bridges' tension [T0]: the load minus it moves v_a
