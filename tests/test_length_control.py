@@ -133,6 +133,7 @@ step_kinds = st.one_of(
     .map(lambda a_d_r: LengthStep(*a_d_r)),
     st.builds(Ramp, st.floats(-50.0, 20.0), times),
     st.builds(Hold, times),
+    st.builds(Activate, st.floats(1.0, 30.0)),  # from rest where the fibre is (a slack fibre stays slack)
     st.lists(st.tuples(st.floats(0.01, 1.0), st.floats(-20.0, 20.0)), min_size=1, max_size=5).map(
         lambda pieces: _trace(pieces)),
 )
@@ -318,6 +319,31 @@ def test_the_myosim_passive_stretch_release_demo_never_goes_beyond_its_command(f
     assert r.commanded_length[-1] == pytest.approx(0.0, abs=LENGTH_TOL_NM)  # +50 nm then -50 nm
     assert r.length.max() == pytest.approx(50.0, abs=LENGTH_TOL_NM)
     assert r.length[-1] == pytest.approx(end_nm, abs=LENGTH_TOL_NM)
+
+
+# --- a mid-protocol activate keeps the length (issue 22: it reset it to 0) --------------------------------------
+@pytest.mark.parametrize("model", ["thesis", "zahalak1981", "huxley1957", "hill"])
+def test_an_activate_after_a_step_activates_the_fibre_where_it_is(model):
+    """activate, a -4 nm step, activate, a +1 um/s ramp for 5 ms: the command is -4 + 5 = +1 nm (from the protocol);
+    the second activate holds the fibre at -4 nm (it jumped to 0 before)."""
+    protocol = Protocol(steps=(Activate(50.0), LengthStep(-4.0, 0.2, 10.0), Activate(50.0), Ramp(1.0, 5.0)))
+    r = simulate(protocol, model=model)
+    second = (r.t >= 60.2) & (r.t <= 110.2)
+    assert np.allclose(r.length[second], -4.0, atol=LENGTH_TOL_NM)
+    assert np.allclose(r.commanded_length[second], -4.0, atol=LENGTH_TOL_NM)
+    assert r.length[-1] == pytest.approx(1.0, abs=LENGTH_TOL_NM)
+    if model == "thesis":
+        assert_length_control_holds(protocol, r)
+
+
+def test_an_activate_after_a_stretch_keeps_every_half_sarcomere_of_a_series_where_it_is():
+    from powerstroke.protocols.schema import Series
+
+    protocol = Protocol(steps=(Activate(20.0), Ramp(1.0, 5.0), Activate(20.0), Hold(5.0)),
+                        series=Series(3, 0.02))
+    r = simulate(protocol, model="thesis_series")
+    assert r.length[-1] == pytest.approx(5.0, abs=LENGTH_TOL_NM)  # +1 um/s for 5 ms, then fixed length
+    assert r.commanded_length[-1] == pytest.approx(5.0, abs=LENGTH_TOL_NM)
 
 
 # --- Protocol.floor_reading = "follow" -------------------------------------------------------------------------

@@ -71,6 +71,10 @@ class Model(ABC):
     conditions: ClassVar[frozenset[str]] = frozenset()  #: which of CONDITIONS it responds to
     observables: ClassVar[tuple[Observable, ...]] = ()
     keep_rows: ClassVar[tuple[int, ...]] = ()  #: thinned output keeps every sample where one of these rows changes
+    #: the states (and mode flags) an Activate step after the protocol's start carries over from the fibre before it:
+    #: its length and what is measured from it (activation_at: activation at fixed length from where the fibre is)
+    carried_states: ClassVar[tuple[int, ...]] = ()
+    carried_modes: ClassVar[tuple[int, ...]] = ()
     finite: ClassVar[tuple[str, ...] | None] = None  #: observables a run must keep finite (None: all but flags)
     runaway_speed: ClassVar[float] = 0.0  #: spec[RUNAWAY] [nm/ms], for a model whose events read it
     #: does it describe steady shortening (bridges that detach and re-attach)? compare's force-velocity and
@@ -174,6 +178,17 @@ class Model(ABC):
     def rest_state(self, c) -> tuple[np.ndarray, np.ndarray]:
         """(y, mode) at an Activate step: activation from rest. Default: refused (ModelCannot)."""
         raise ModelCannot(f"the {self.name} model has no activation from rest (start the protocol with a hold)")
+
+    def activation_at(self, c, y: np.ndarray, mode: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(y, mode) at an Activate step after the protocol's start, from the state (y, mode) before it: the rest
+        state (``rest_state``), at the fibre's current length (``carried_states``, ``carried_modes``), so that the
+        length and the commanded length go on from where they were (they were reset to 0 until issue 22)."""
+        y0, mode0 = self.rest_state(c)
+        for i in self.carried_states:
+            y0[i] = y[i]
+        for j in self.carried_modes:
+            mode0[j] = mode[j]
+        return y0, mode0
 
     def begin_segment(self, seg, y: np.ndarray, mode: np.ndarray, c, floor: float):
         """Before a segment: may adjust y and mode in place (e.g. a load clamp's start); returns the segment

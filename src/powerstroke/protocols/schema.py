@@ -131,7 +131,9 @@ def _duration(doc="", example="400 ms", **kw):
 
 @dataclass(frozen=True)
 class Activate(_Declared):
-    """Tetanic activation from rest (N_s = 0) at fixed length, held for ``duration``."""
+    """Tetanic activation from rest (N_s = 0) at fixed length, held for ``duration``. After the protocol's start,
+    at the length the fibre has reached: the length and the commanded length go on from where they were (the
+    bridges, and a model's activation, start again from rest; a slack fibre stays slack)."""
 
     duration: float = _duration()  #: [ms]
     kind: str = "activate"

@@ -134,8 +134,8 @@ def simulate(protocol: Protocol, params: ParameterSet | None = None, rtol: float
     if m.counts_stat:
         stats[m.counts_stat] = 0
     for k, seg in enumerate(segments):
-        if seg.reset:
-            y, mode = m.rest_state(c)
+        if seg.reset:  # activation from rest; after the start, at the length the fibre has reached
+            y, mode = m.rest_state(c) if k == 0 else m.activation_at(c, y, mode)
         seg = segments[k] = m.begin_segment(seg, y, mode, c, floor)
         first = len(chunks)
         spec = _spec(seg, floor, m)

@@ -76,6 +76,14 @@ class HillModel(Model):
         """An Activate step starts from the resting activation a_min, isometric (the SEE at a_min T0)."""
         return self._isometric(c, c.a_min)
 
+    def activation_at(self, c, y, mode):
+        """A mid-protocol Activate: the resting activation a_min, isometric at the fibre's current length (the CE
+        shorter than it by the SEE's stretch at a_min T0)."""
+        y0, mode0 = self.rest_state(c)
+        y0[k.LENGTH] = y[k.LENGTH]
+        y0[k.X_CE] += y[k.LENGTH]
+        return y0, mode0
+
     def spec_mass(self, seg) -> float:
         return seg.mass if seg.mass > MASSLESS else 0.0  # as the thesis model: lighter is massless
 

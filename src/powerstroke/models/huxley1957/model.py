@@ -83,6 +83,7 @@ class Huxley1957Model(Model):
     states = ("s", "v", "length", "lost")  #: then n0.. and d0.. of each bin (set per grid in __init__)
     controls = frozenset({"length", "load"})
     conditions = frozenset()
+    carried_states = (k.S, k.LENGTH)  #: a mid-protocol Activate keeps the length and the grid's offset from it
     observables = (
         Observable("attached", k.ROW_ATTACHED, "", "fraction of the heads attached ((1/l) integral of n dx)"),
         Observable("atp_rate", k.ROW_ATP, "1/ms", "ATP split per head: the attachment flux (1/l) integral of "

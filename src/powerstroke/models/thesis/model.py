@@ -47,6 +47,9 @@ class ThesisModel(Model):
     clipped_stat = "D_clipped"  #: evaluations with D = 1 - phi theta' held at D_MIN (decoding record section 13)
     counts_stat = "slack_entries"
     kernels_module = "powerstroke.models.thesis.kernels"
+    #: a mid-protocol Activate keeps the length and the slack (a slack fibre at rest stays slack where it is)
+    carried_states = (k.LENGTH, k.SLACK_LENGTH)
+    carried_modes = (k.SLACK,)
     batch_t2 = "x_bar"  #: Sec. 5.2's reading (length_step_features below)
     batch_t2_tolerance = X_BAR_RETURN_NM
     batch_refusal = "x_bar"  #: refuse_trapped_beyond_pole looks only beyond Eq. 5.10's pole

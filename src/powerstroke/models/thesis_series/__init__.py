@@ -51,6 +51,8 @@ class ThesisSeriesModel(Model):
     )
     finite = ("N_s", "x_bar", "longest", "shortest")
     kernels_module = "powerstroke.models.thesis_series.kernels"
+    #: a mid-protocol Activate keeps every half-sarcomere's length and the fibre's
+    carried_states = (*range(k.L0, k.L0 + k.M), k.LENGTH)
     batch_t2 = None  #: its T2 has no compiled reading (simulate_many refuses length steps)
     #: its stiff path would factor a 300 x 300 Jacobian (and square it thrice for the switch back) at every
     #: step: 70 ms a Rosenbrock step against 0.2 ms a DP step at 20 half-sarcomeres (benchmarks/bench_series.py)

@@ -31,6 +31,7 @@ class Zahalak1981Model(Model):
                    "detachment flux, integral of g n over x/h (equal to the attachment flux in a steady state)"),
     )
     kernels_module = "powerstroke.models.zahalak1981.kernels"
+    carried_states = (k.LENGTH,)  #: a mid-protocol Activate keeps the length
     runaway_speed = RUNAWAY_SPEED
 
     @property
