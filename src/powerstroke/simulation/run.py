@@ -134,8 +134,8 @@ def simulate(protocol: Protocol, params: ParameterSet | None = None, rtol: float
     if m.counts_stat:
         stats[m.counts_stat] = 0
     for k, seg in enumerate(segments):
-        if seg.reset:
-            y, mode = m.rest_state(c)
+        if seg.reset:  # activation from rest; after the start, at the length the fibre has reached
+            y, mode = m.rest_state(c) if k == 0 else m.activation_at(c, y, mode)
         seg = segments[k] = m.begin_segment(seg, y, mode, c, floor)
         first = len(chunks)
         spec = _spec(seg, floor, m)
@@ -185,6 +185,7 @@ def _spec(seg: Segment, floor: float, model) -> np.ndarray:
     spec[sc.FLOOR], spec[sc.RUNAWAY], spec[sc.STEP_INDEX] = floor, model.runaway_speed, seg.step_index
     # a length step's ramp (T1) and recovery (T2) are sampled on fixed grids
     spec[sc.GRID_DT], spec[sc.GRID_FINE], spec[sc.GRID_COARSE_DT] = seg.grid_dt, seg.grid_fine, seg.grid_coarse_dt
+    spec[sc.FLOOR_READING] = sc.READING_FOLLOW if seg.follow else sc.READING_SLACK
     if seg.load_controlled:
         spec[sc.KIND] = sc.KIND_LOAD
         spec[sc.LOAD_START], spec[sc.LOAD_END], spec[sc.LOAD_RAMP] = seg.load

@@ -47,6 +47,9 @@ class ThesisModel(Model):
     clipped_stat = "D_clipped"  #: evaluations with D = 1 - phi theta' held at D_MIN (decoding record section 13)
     counts_stat = "slack_entries"
     kernels_module = "powerstroke.models.thesis.kernels"
+    #: a mid-protocol Activate keeps the length and the slack (a slack fibre at rest stays slack where it is)
+    carried_states = (k.LENGTH, k.SLACK_LENGTH)
+    carried_modes = (k.SLACK,)
     batch_t2 = "x_bar"  #: Sec. 5.2's reading (length_step_features below)
     batch_t2_tolerance = X_BAR_RETURN_NM
     batch_refusal = "x_bar"  #: refuse_trapped_beyond_pole looks only beyond Eq. 5.10's pole
@@ -82,6 +85,7 @@ class ThesisModel(Model):
         if seg.load_controlled:
             # A load clamp has no commanded length to fall behind; its load starts from the tension held.
             mode[k.SLACK], y[k.SLACK_LENGTH] = 0, 0.0
+            y[k.X_BAR] = max(y[k.X_BAR], 0.0)  # after "follow" x_bar may be below 0; a load clamp pins it (Sec. 5.1.2)
             seg = replace(seg, load=(self.start_load(y, mode, c), seg.load[1], seg.load[2]))
             if seg.mass <= MASSLESS:
                 held = c.k * y[k.N_S] * y[k.X_BAR] / c.T0  # the bridges' tension [T0]: the load minus it moves v_a
