@@ -84,29 +84,35 @@ def _temperature(m, params: ParameterSet, temperature_C: float | None) -> float:
 
 def step_ladder(amplitudes_nm, duration_ms: float, recovery_ms: float = 40.0, temperature_C: float | None = None,
                 params: ParameterSet | None = None, engine: str = "compiled",
-                skip_outside_model: bool = False, model: str | None = None) -> tuple[list[str], np.ndarray]:
+                skip_outside_model: bool = False, model: str | None = None,
+                above_floor: bool = False) -> tuple[list[str], np.ndarray]:
     """T1, T2 and phase-2 duration for each step amplitude (Sec. 5.2 definitions), one row per step.
 
     ``skip_outside_model``: leave out the steps that carry the model outside its domain
     (OutsideModelError: a fast stretch to Eq. 5.10's pole) instead of raising; the caller says so.
+    ``above_floor``: lengthen each release that would reach the tension floor in ``duration_ms`` to the
+    shortest duration that keeps it above (``floor_safe_duration``, the thesis's Fig. 5.6, line 1304); the
+    row's duration is the one run.
     """
     rows = []
     for amplitude in amplitudes_nm:
         try:
-            d, r = length_step(float(amplitude), float(duration_ms), float(recovery_ms), temperature_C, params, engine,
+            duration = (floor_safe_duration(float(amplitude), float(duration_ms), params) if above_floor
+                        else float(duration_ms))
+            d, r = length_step(float(amplitude), duration, float(recovery_ms), temperature_C, params, engine,
                                model)
         except OutsideModelError:
             if skip_outside_model:
                 continue
             raise
         floor = float(r.stats.get("slack_entries", 0) > 0)  # a model without a floor never reaches it
-        rows.append([amplitude, duration_ms, d["T1"], d["T2"], d["phase2_duration"], floor])
+        rows.append([amplitude, duration, d["T1"], d["T2"], d["phase2_duration"], floor])
     columns = ["amplitude [nm]", "duration [ms]", "T1/T0", "T2/T0", "phase 2 [ms]", "reached floor"]
     return columns, np.array(rows)
 
 
 def floor_intercept(duration_ms: float, params: ParameterSet = THESIS,
-                    bracket_nm: tuple[float, float] = (1.0, 14.0)) -> float:
+                    bracket_nm: tuple[float, float] = (1.0, 14.0), floor_reading: str = "slack") -> float:
     """The release [nm] at which T1 first reaches the 1% T0 floor, the thesis's "T1 reaches zero"
     (Sec. 5.1.2): the root of T1(a) - floor, found by Brent's method to 1e-6 nm.
 
@@ -114,12 +120,39 @@ def floor_intercept(duration_ms: float, params: ParameterSet = THESIS,
     parameters (the phi fit differentiates it, fitting/dynamic.py).
     """
     floor = Protocol.tension_floor + FLOOR_SLACK
-    excess = lambda a: length_step(-a, duration_ms, params=params)[0]["T1"] - floor  # noqa: E731
+    excess = lambda a: length_step(-a, duration_ms, params=params, floor_reading=floor_reading)[0]["T1"] - floor  # noqa: E731
     lo, hi = bracket_nm  # T1 above the floor at lo, at the floor at hi
     if excess(lo) <= 0 or excess(hi) > 0:
         raise NumericalError(f"T1 of {duration_ms:g} ms steps does not reach the floor between {lo:g} and "
                              f"{hi:g} nm releases")
     return brentq(excess, lo, hi, xtol=1e-6)
+
+
+FLOOR_SAFE_RTOL = 1e-3  #: the relative precision of floor_safe_duration's bisection
+
+
+@lru_cache(maxsize=CACHE_SIZE)
+def floor_safe_duration(amplitude_nm: float, duration_ms: float, params: ParameterSet | None = None,
+                        floor_reading: str = "slack") -> float:
+    """The shortest duration [ms], at least ``duration_ms``, of a step of ``amplitude_nm`` whose tension stays
+    above the floor: line 1304's 'the duration for a given length change was made sufficiently long that muscle
+    tension always remained greater than a small tension (one percent of isometric tension)'. A stretch, or a
+    release that stays above the floor in ``duration_ms``, keeps it; otherwise the boundary is bisected (T1
+    rises with the duration of a release) to FLOOR_SAFE_RTOL and its upper end returned."""
+    floor = Protocol.tension_floor + FLOOR_SLACK
+    above = lambda d: length_step(amplitude_nm, d, params=params, floor_reading=floor_reading)[0]["T1"] > floor  # noqa: E731
+    if amplitude_nm >= 0 or above(duration_ms):
+        return float(duration_ms)
+    lo, hi = duration_ms, duration_ms
+    while not above(hi):
+        lo, hi = hi, 2.0 * hi
+        if length_step_problem(amplitude_nm, hi):
+            raise NumericalError(f"a {amplitude_nm:g} nm release reaches the tension floor at every duration the "
+                                 f"length-step limits allow (up to {lo:g} ms)")
+    while hi - lo > FLOOR_SAFE_RTOL * hi:
+        mid = 0.5 * (lo + hi)
+        lo, hi = (lo, mid) if above(mid) else (mid, hi)
+    return hi
 
 
 def t1_chord_ratio(step_nm: float, duration_ms: float, params: ParameterSet = THESIS) -> float:

@@ -27,10 +27,11 @@ def _conditions(what: str, p: ParameterSet) -> str:
     return f"{what} {STEP}; {p.temperature_ref:g} C"
 
 
-def _ladder_series(amplitudes, duration, p, temperature=None, line="thin", tag=""):
+def _ladder_series(amplitudes, duration, p, temperature=None, line="thin", tag="", above_floor=False):
     """T1 and T2 against amplitude; steps the model cannot describe (OutsideModelError) are not drawn,
-    and the legend names them."""
-    _, rows = step_ladder(amplitudes, duration, temperature_C=temperature, params=p, skip_outside_model=True)
+    and the legend names them. ``above_floor``: releases lengthened to stay above the floor (line 1304)."""
+    _, rows = step_ladder(amplitudes, duration, temperature_C=temperature, params=p, skip_outside_model=True,
+                          above_floor=above_floor)
     rows = rows.reshape(-1, 6)  # every step left out: an empty table, not a 1-d array
     left_out = [a for a in amplitudes if a not in rows[:, 0]]
     if left_out:
@@ -133,9 +134,14 @@ def fig_5_6(p: ParameterSet) -> FigureData:
     return FigureData(
         "5.6", "T1 and T2 as functions of step amplitude following sudden length changes of 0.01 ms ramp duration. "
         "The dots are the experimental data for T1 and T2 with 0.2 ms duration from Ford et al. (1977).",
-        _conditions("0.01 ms length steps from 3 to -5 nm", p),
-        (_ladder_panel((*_ladder_series(FAST_LADDER_NM, 0.01, p),
+        _conditions("0.01 ms length steps from 3 to -5 nm, each release lengthened to the shortest duration that "
+                    "keeps the tension above the 1% floor (line 1304: 0.0147 ms for 1 nm to 0.124 ms for 5 nm)", p),
+        (_ladder_panel((*_ladder_series(FAST_LADDER_NM, 0.01, p, above_floor=True),
                         _t1_zero(0.2, "0.2 ms steps"))),),
+        ("the thesis 'made the duration for a given length change sufficiently long that muscle tension always "
+         "remained greater than' the floor (line 1304); experiments.floor_safe_duration finds that duration, so "
+         "T1 of every release of 0.75 nm or more lies just above the floor: those steps' T1 says how long the "
+         "step had to be, not how stiff the fibre is",),
     )
 
 

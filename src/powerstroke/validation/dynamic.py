@@ -24,8 +24,8 @@ from scipy.optimize import brentq
 from ..analysis.transients import SETTLING_BAND, oscillation, rise_time, x_bar_return_time
 from ..data import fhs_feature
 from ..errors import NumericalError, OutsideModelError
-from ..experiments import (LINEAR_STEPS_NM, activation, floor_intercept, isovelocity, length_step, load_clamp,
-                           t1_chord_ratio, tetanus)
+from ..experiments import (LINEAR_STEPS_NM, activation, floor_intercept, floor_safe_duration, isovelocity,
+                           length_step, load_clamp, t1_chord_ratio, tetanus)
 from ..model.isometric import isometric_constants
 from ..model.steady import steady_state
 from ..parameters import THESIS, ParameterSet
@@ -57,13 +57,14 @@ Q10_SPAN = (THESIS.temperature_warm - THESIS.temperature_ref) / 10.0  #: 1 to 8.
 
 
 def _step(amplitude, duration=0.2, key="T2", **kw):
-    return lambda p: float(length_step(amplitude, duration, params=p, **kw)[0][key])
+    return lambda p, floor_reading="slack": float(length_step(amplitude, duration, params=p,
+                                                              floor_reading=floor_reading, **kw)[0][key])
 
 
 def _extreme(which, key, amplitudes):
     """min or max of ``key`` over 0.2 ms steps of the given amplitudes."""
-    def compute(p):
-        values = [length_step(a, 0.2, params=p)[0][key] for a in amplitudes]
+    def compute(p, floor_reading="slack"):
+        values = [length_step(a, 0.2, params=p, floor_reading=floor_reading)[0][key] for a in amplitudes]
         return float(min(values) if which == "min" else max(values))
     return compute
 
@@ -86,14 +87,15 @@ def _T1_slope_difference(p):
     return float(_slope_T1(1.0, p) - _slope_T1(0.2, p))
 
 
-def _T2_versus_T1_change(p):
+def _T2_versus_T1_change(p, floor_reading="slack"):
     """The largest change of T2 between 1 ms and 0.2 ms steps over the largest change of T1, over FHS Fig. 13's
     range of steps (LADDER_NM; Figs. 5.1 and 5.3 plot the same range). A step whose run leaves the model
     (OutsideModelError) at either duration is left out, as the figures leave it out."""
     dT1, dT2 = [], []
     for a in LADDER_NM:
         try:
-            slow, fast = length_step(a, 1.0, params=p)[0], length_step(a, 0.2, params=p)[0]
+            slow = length_step(a, 1.0, params=p, floor_reading=floor_reading)[0]
+            fast = length_step(a, 0.2, params=p, floor_reading=floor_reading)[0]
         except OutsideModelError:
             continue
         dT1.append(abs(slow["T1"] - fast["T1"]))
@@ -101,13 +103,19 @@ def _T2_versus_T1_change(p):
     return float(max(dT2) / max(dT1))
 
 
-def _stretch_T1_steepening(p):
-    """min over consecutive durations (slowest first) of the increase of T1 - 1 after a +1 nm step.
+def _T1_chord_above_floor(duration, p, floor_reading="slack"):
+    """T1's chord slope [T0/nm] between -1 and +1 nm steps of ``duration``, the release lengthened where it
+    would reach the floor (experiments.floor_safe_duration, line 1304)."""
+    release = floor_safe_duration(-1.0, duration, p, floor_reading)
+    stretch = length_step(1.0, duration, params=p, floor_reading=floor_reading)[0]["T1"]
+    return (stretch - length_step(-1.0, release, params=p, floor_reading=floor_reading)[0]["T1"]) / 2.0
 
-    The stretch side: every release of 1 nm or more in 0.01 ms reaches the tension floor, where
-    T1 is the floor and not a slope (the thesis lengthened such steps instead, Sec. 5.3.1)."""
-    rise = [length_step(1.0, d, params=p)[0]["T1"] - 1.0 for d in T1_SLOPE_DURATIONS]
-    return float(min(b - a for a, b in zip(rise, rise[1:])))
+
+def _T1_steepening(p, floor_reading="slack"):
+    """min over consecutive durations (slowest first) of the increase of T1's slope over +-1 nm, the
+    releases lengthened as line 1304 says (every release of 1 nm or more in 0.01 ms would reach the floor)."""
+    slopes = [_T1_chord_above_floor(d, p, floor_reading) for d in T1_SLOPE_DURATIONS]
+    return float(min(b - a for a, b in zip(slopes, slopes[1:])))
 
 
 def _settle_time(t, y, final, start=0.0, band=SETTLING_BAND):
@@ -157,8 +165,11 @@ def _tetanus_x_bar_time(p):
     return float("inf") if np.isnan(t) else t  # never back: the check fails rather than the computation
 
 
-def _unreturned_fast_steps(p):
-    return float(sum(not length_step(a, 0.01, params=p)[0]["returned"] for a in FAST_LADDER_NM))
+def _unreturned_fast_steps(p, floor_reading="slack"):
+    """How many steps of Fig. 5.6 (0.01 ms, each release lengthened to stay above the floor, line 1304)
+    x_bar does not return from."""
+    return float(sum(not length_step(a, floor_safe_duration(a, 0.01, p, floor_reading), params=p,
+                                     floor_reading=floor_reading)[0]["returned"] for a in FAST_LADDER_NM))
 
 
 def load_step_run(load, p):
@@ -396,15 +407,15 @@ T2_ZERO_EARLY = ("T2 is down to 0.1 T0 after a 7.76 nm release, not 13-14: beyon
 
 
 def _N_s_at_T2(amplitude):
-    def compute(p):
-        d, r = length_step(amplitude, 0.2, params=p)
+    def compute(p, floor_reading="slack"):
+        d, r = length_step(amplitude, 0.2, params=p, floor_reading=floor_reading)
         return float(np.interp(d["t_T2"], r.t, r.N_s) / r.N_s[0])
     return compute
 
 
-def _first_release_with_T2_about_zero(p):
+def _first_release_with_T2_about_zero(p, floor_reading="slack"):
     """The smallest release (0.2 ms) after which T2 <= T2_ABOUT_ZERO [nm]: 0.5 nm scan from 4 nm, then Brent."""
-    T2 = lambda a: length_step(-a, 0.2, params=p)[0]["T2"] - T2_ABOUT_ZERO  # noqa: E731
+    T2 = lambda a: length_step(-a, 0.2, params=p, floor_reading=floor_reading)[0]["T2"] - T2_ABOUT_ZERO  # noqa: E731
     grid = np.arange(4.0, 20.01, 0.5)
     for lo, hi in zip(grid, grid[1:]):
         if T2(hi) <= 0.0 < T2(lo):
@@ -420,9 +431,9 @@ RELAXATION = ("N_s relaxes to its steady value at F + G (Eq. 4.3), chapter 4's r
               "isometric")
 N_S_SETTLE = (f"410 ms to stay within 2% (313 ms within 5%; 378 ms after a 3 nm release). {RELAXATION}, so 2% "
               "takes ln 50 of it; Eq. 5.5 acts only while x_bar climbs (5 ms)")
-RISE_WITH_SHORTENING = (f"the rise time falls with shortening speed: 231 ms isometric, 54 ms at 0.1 V_m, 36 ms at "
-                        f"0.5 V_m (-177 ms). {RELAXATION}, 21 ms at 0.1 V_m and 3.3 ms at V_m, since G (Eq. 4.44) "
-                        "grows with shortening speed; without Eq. 5.5 the same (56 ms at 0.1 V_m). Shortening from "
+RISE_WITH_SHORTENING = (f"the rise time falls with shortening speed: 231 ms isometric, 49 ms at 0.1 V_m, 25 ms at "
+                        f"0.5 V_m (-182 ms). {RELAXATION}, 21 ms at 0.1 V_m and 3.3 ms at V_m, since G (Eq. 4.44) "
+                        "grows with shortening speed; without Eq. 5.5 the same (50 ms at 0.1 V_m). Shortening from "
                         "rest starts below the 1% floor (slack from the first instant); the rise is set by F + G")
 X_BAR_C = ("8.79 nm: in the model theta_dot reaches 0 at A66 = 0.033 um/s (Eq. 4.42's branch), where F and G "
            "change formula; 9.05 nm is Eq. 4.25 extended to theta_dot = 0 at A43/|A44| = 0.048 um/s (9.057 nm "
@@ -464,8 +475,6 @@ VISCOSITY_SETTLING = ("+4.34 ms: at 0.4 T0 (Fig. 5.9's conditions) the fibre set
                       "14.09 ms at 0.012; from none to 0.016 it does fall, 32.0 to 10.4 ms")
 VISCOSITY_SETTLING_PRINTED = ("+0.03 ms: at 1.4 T0 (Fig. 5.7's ramps) 0.48 ms at 0.012 T0/V_m and 0.51 ms at 0.016, "
                               "within the settling band's resolution of a near-settled record")
-STEEPENING_PRINTED = ("T1 - T0 after +1 nm is 0.108, 0.084, 0.073, 0.283 T0 for 1, 0.2, 0.1, 0.01 ms steps: with the "
-                      "printed A92, A94, A95_low x_bar rises less in a faster stretch down to 0.1 ms")
 
 #: why a feature is a consistency check of a fit (kind "fitted"), not a reproduced fact
 FITTED_02 = "; fitted: the thesis identified phi on FHS's 0.2 ms T1 and T2 curves (Fig. 13, line 1242)"
@@ -602,14 +611,14 @@ DYNAMIC_CHECKS: tuple[Check, ...] = (
     ),
     # --- Fig. 5.6: 0.01 ms steps ---
     *on_figure("5.6",
-        Check("0.01 ms steps of Fig. 5.6 after which x_bar does not return <=", 0.0, _unreturned_fast_steps, 0, "max",
-              "thesis Fig. 5.6", "the thesis plots T2 for every step from +3 to -5 nm, so x_bar came back after each",
-              where="line 1304"),
-        Check("T1 - T0 after +1 nm grows from 1 to 0.2 to 0.1 to 0.01 ms steps [T0] >", 0.0, _stretch_T1_steepening, 0,
-              "min", "thesis Sec. 5.3.1",
-              "'the slope of T1 ... becomes steeper as the duration decreases': an ordering over the thesis's "
-              "durations, on the stretch side (releases in 0.01 ms reach the floor)", known_failure_printed=STEEPENING_PRINTED,
-              where="line 1304"),
+        Check("0.01 ms steps of Fig. 5.6, releases lengthened to stay above the floor, after which x_bar does not "
+              "return <=", 0.0, _unreturned_fast_steps, 0, "max", "thesis Fig. 5.6",
+              "the thesis plots T2 for every step from +3 to -5 nm, so x_bar came back after each; each release "
+              "lengthened as line 1304 says (experiments.floor_safe_duration)", where="line 1304"),
+        Check("T1's slope over +-1 nm grows from 1 to 0.2 to 0.1 to 0.01 ms steps, releases lengthened to stay "
+              "above the floor [T0/nm] >", 0.0, _T1_steepening, 0, "min", "thesis Sec. 5.3.1",
+              "'the slope of T1 with respect to step amplitude becomes steeper as the duration decreases': an "
+              "ordering over the thesis's durations, each release lengthened as line 1304 says", where="line 1304"),
     ),
     # --- Figs. 5.7-5.9: load changes (Sec. 5.3.2) ---
     *on_figure("5.7",
