@@ -36,9 +36,10 @@ def main() -> None:
     parser.add_argument("baseline")
     parser.add_argument("candidate")
     parser.add_argument("--repeat", type=int, default=5)
-    parser.add_argument("command", nargs=argparse.REMAINDER)
-    args = parser.parse_args()
-    command = args.command[1:] if args.command[:1] == ["--"] else args.command
+    if "--" not in sys.argv:
+        parser.error("give the command after --")
+    split = sys.argv.index("--")
+    args, command = parser.parse_args(sys.argv[1:split]), sys.argv[split + 1:]
     times = {args.baseline: [], args.candidate: []}
     with tempfile.TemporaryDirectory() as tmp:
         for tree in times:

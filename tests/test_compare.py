@@ -39,7 +39,7 @@ def test_files_one_figure_per_experiment_in_two_formats_and_a_page(table):
     with open(out / "comparison.csv") as handle:
         header = next(csv.reader(handle))
     assert header == ["model", "parameters", "experiment", "metric", "value", "reference", "error", "unit", "source",
-                      "note"]
+                      "note", "ranks", "rank"]
     page = (out / "comparison.html").read_text()
     assert page.count("data:image/png;base64,") == 3 and "not supported: needs load control" in page
 
@@ -77,8 +77,9 @@ def test_load_steps_read_the_isotonic_speed_against_hills(table):
     """Hill 1938 inverted: u = b (1 - P) / (P + a); the model's speed must at least be a shortening that falls
     with the load (its error is reported, not bounded: that is what a comparison is for)."""
     _, rows, _ = table
-    speeds = [float(r["value"]) for r in rows if r["model"] == "thesis" and r["experiment"] == "load-steps"]
-    refs = [float(r["reference"]) for r in rows if r["model"] == "thesis" and r["experiment"] == "load-steps"]
+    speed_rows = [r for r in rows if r["model"] == "thesis" and r["metric"].startswith("shortening speed under")]
+    speeds = [float(r["value"]) for r in speed_rows]
+    refs = [float(r["reference"]) for r in speed_rows]
     loads = np.array([0.2, 0.4, 0.6, 0.8])
     assert refs == pytest.approx(0.18 * (1 - loads) / (loads + 0.18), rel=1e-5)
     assert all(s > 0 for s in speeds) and np.all(np.diff(speeds) < 0)
@@ -130,3 +131,47 @@ def test_models_each_fitted_to_the_same_data_compare_with_their_fitted_sets(tmp_
     assert "with fitted parameters: hill (fitted from" in (tmp_path / "cmp" / "comparison.html").read_text()
     with open(tmp_path / "cmp" / "comparison.csv") as handle:
         assert {r["parameters"] for r in csv.DictReader(handle)} == {f"fitted from {toml}"}
+
+
+def test_both_curvatures_of_hills_hyperbola_are_references_and_rank_the_models(table):
+    """Force-velocity is scored against Hill's hyperbola at a/P0 = 0.18 (the thesis's) and 0.25 (Huxley 1957's):
+    each rms is computed here from the formula and the thesis's steady state; each ranks (one model with a
+    steady state here, the other the thesis's own subclass), and ranks are 1 and 2."""
+    from powerstroke import THESIS, steady_state
+
+    _, rows, _ = table
+    T = steady_state(-SHORTENING * THESIS.V_m).tension / THESIS.T0
+    for a in (0.18, 0.25):
+        hill = (1 - SHORTENING) * a / (SHORTENING + a)
+        row = next(r for r in rows if r["model"] == "thesis" and r["metric"].startswith(f"rms error against Hill's "
+                                                                                         f"hyperbola, a/P0 = {a:g},"))
+        assert float(row["value"]) == pytest.approx(np.sqrt(np.mean((T - hill) ** 2)), rel=1e-5)
+        assert row["ranks"] == "yes" and row["rank"] in ("1", "2")
+
+
+def test_a_bound_every_model_meets_does_not_rank(tmp_path):
+    """'tension at 500 ms' of a tetanus is T0 for every model by definition: marked, never ranked. The 90 % rise
+    time has the thesis's 200 ms (seed line 1218) as its reference; it ranks huxley1957, not the thesis, whose
+    A90 and A91 were chosen to match it."""
+    rows, _ = compare([get_model("thesis"), get_model("huxley1957")], [EXPERIMENTS["tetanus-rise"]], tmp_path / "t")
+    for bound in (r for r in rows if r["metric"] == "tension at 500 ms"):
+        assert bound["ranks"].startswith("no: ") and bound["rank"] == ""
+    rise = {r["model"]: r for r in rows if r["metric"] == "90% rise time"}
+    assert all(float(r["reference"]) == 200.0 for r in rise.values())
+    assert rise["huxley1957"]["ranks"] == "yes" and rise["huxley1957"]["rank"] == "1"
+    assert rise["thesis"]["ranks"].startswith("no: for thesis an identity: A90 and A91")
+
+
+def test_a_model_scored_on_its_own_input_does_not_rank(tmp_path):
+    """hill's force-length is drawn through Gordon's corners, the reference itself: every row says so."""
+    rows, _ = compare([get_model("hill")], [EXPERIMENTS["force-length"]], tmp_path / "h")
+    assert rows and all(r["ranks"].startswith("no: for hill an identity") and r["rank"] == "" for r in rows)
+
+
+def test_t2_is_not_applicable_to_a_model_without_a_phase_2(tmp_path):
+    """huxley1957 has no quick recovery that ends apart from the slow one: no T2 (and no release where T2
+    falls to 0.1 T0), with the reason, instead of a 5 ms sample of its slow recovery."""
+    rows, _ = compare([get_model("huxley1957")], [EXPERIMENTS["length-steps"]], tmp_path / "x")
+    for metric in ("T2 after -2 nm", "release where T2 falls to 0.1 T0"):
+        row = next(r for r in rows if r["metric"] == metric)
+        assert row["value"] == "" and row["note"].startswith("not applicable: huxley1957 has no phase 2")

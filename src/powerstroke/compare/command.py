@@ -35,7 +35,7 @@ def compare(models, experiments, out_dir: Path, progress=None, params=None) -> t
     set); write the files (all or none); return the table's rows and the files written."""
     from .. import __version__
     from ..output import Outputs
-    from .experiments import run_experiment
+    from .experiments import rank, run_experiment
     from .report import plot_experiment, rows_of, write_csv, write_html
 
     results = []
@@ -48,6 +48,7 @@ def compare(models, experiments, out_dir: Path, progress=None, params=None) -> t
             per.append((experiment, model, outcome, note))
         results.append(per)
     rows = rows_of([r for per in results for r in per], {n: p.name for n, p in (params or {}).items()})
+    rank(rows)
     fitted = [f"{m.name} ({params[m.name].name})" for m in models if m.name in (params or {})]
     meta = (f"powerstroke {__version__}; models: {', '.join(m.name for m in models)}"
             + (f"; with fitted parameters: {', '.join(fitted)}" if fitted else ""))

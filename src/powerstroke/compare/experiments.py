@@ -4,13 +4,18 @@ the reason, which the table says instead of skipping it.
 
 Every experiment talks to the model interface only: ``simulate(protocol, model=...)``, the model's
 ``steady_force_velocity``, ``length_step_features`` (through experiments.length_step), its controls and
-conditions.
+conditions, and ``compare_identities``.
+
+Fairness: each reference is named by its source and value (Hill's hyperbola at two curvatures, the thesis's
+a/P0 = 0.18 and the 0.25 Huxley 1957 fitted); a metric that cannot separate models (a bound every model
+meets, a model's own input) says so in ``ranks`` and is not ranked; T2 is one definition for every model,
+the tension where the model's phase 2 ends, and "not applicable" for a model without one.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -41,6 +46,7 @@ class Metric:
     unit: str = ""
     source: str = ""
     note: str = ""  #: why the value is missing, where it is
+    ranks: str = ""  #: "" if the metric can rank models; else why not (an identity, an input, a bound all meet)
 
     @property
     def error(self) -> float:
@@ -92,12 +98,13 @@ def _steady_tension(model, params, u_signed) -> np.ndarray:
 def force_velocity(model, params) -> Outcome:
     u = -SHORTENING
     T = _steady_tension(model, params, u)
-    hill = ref.hill_tension(SHORTENING)
     o = Outcome()
-    for s, t, h in zip(SHORTENING, T, hill):
+    for s, t, h in zip(SHORTENING, T, ref.hill_tension(SHORTENING)):
         o.metrics.append(Metric(f"tension at {s:g} V_m shortening", t, float(h), "T0", ref.HILL_SOURCE))
-    o.metrics.append(Metric("rms error against Hill, 0.1-0.9 V_m", float(np.sqrt(np.mean((T - hill) ** 2))), 0.0,
-                            "T0", ref.HILL_SOURCE))
+    for a, source in ref.REFERENCES_FV:
+        hill = ref.hill_tension(SHORTENING, a)
+        o.metrics.append(Metric(f"rms error against Hill's hyperbola, a/P0 = {a:g}, 0.1-0.9 V_m",
+                                float(np.sqrt(np.mean((T - hill) ** 2))), 0.0, "T0", source))
     grid = -np.linspace(0.0, 1.0, 21)
     o.curves["model"] = (-grid, _steady_tension(model, params, grid))
     return o
@@ -105,7 +112,7 @@ def force_velocity(model, params) -> Outcome:
 
 def _hill_curve():
     u = np.linspace(0.0, 1.0, 101)
-    return {"Hill 1938 (a/P0 = 0.18)": (u, ref.hill_tension(u))}
+    return {f"Hill's hyperbola, a/P0 = {a:g}": (u, ref.hill_tension(u, a)) for a, _ in ref.REFERENCES_FV}
 
 
 # --- force-length --------------------------------------------------------------------------------------
@@ -180,26 +187,37 @@ def length_steps(model, params) -> Outcome:
     o.metrics.append(Metric(f"release where T1 falls to {T1_FLOOR:g} T0", t1_zero, value, "nm", source,
                             "" if math.isfinite(t1_zero) else f"T1 stays above {T1_FLOOR:g} T0 up to the "
                             f"ladder's largest release ({-min(LADDER_NM):g} nm)"))
-    value, tol, source = fhs_feature("t2_zero_release", STEP_MS)
-    t2_zero = _crossing(a_r, [t for _, _, t in releases], T2_ABOUT_ZERO, lambda a: step(a)["T2"])
-    o.metrics.append(Metric(f"release where T2 falls to {T2_ABOUT_ZERO:g} T0", t2_zero, value, "nm", source,
-                            "" if math.isfinite(t2_zero) else f"T2 stays above {T2_ABOUT_ZERO:g} T0 up to the "
-                            f"ladder's largest release ({-min(LADDER_NM):g} nm)"))
     by = dict(zip(LADDER_NM, zip(T1, T2, phase2)))
+    no_phase2 = not math.isfinite(by[-2.0][2])
+    value, tol, source = fhs_feature("t2_zero_release", STEP_MS)
+    if no_phase2:
+        o.metrics.append(Metric(f"release where T2 falls to {T2_ABOUT_ZERO:g} T0", math.nan, value, "nm", source,
+                                T2_NOT_APPLICABLE.format(model=model.name)))
+    else:
+        t2_zero = _crossing(a_r, [t for _, _, t in releases], T2_ABOUT_ZERO, lambda a: step(a)["T2"])
+        o.metrics.append(Metric(f"release where T2 falls to {T2_ABOUT_ZERO:g} T0", t2_zero, value, "nm", source,
+                                "" if math.isfinite(t2_zero) else f"T2 stays above {T2_ABOUT_ZERO:g} T0 up to the "
+                                f"ladder's largest release ({-min(LADDER_NM):g} nm)"))
     value, tol, source = fhs_feature("t1_chord_ratio", STEP_MS)
     o.metrics.append(Metric("T1 chord slope, +1 nm over -1 nm", (by[1.0][0] - 1.0) / (1.0 - by[-1.0][0]), value, "",
                             source))
     lo, _, source = fhs_feature("phase2_min", STEP_MS)
     hi, _, _ = fhs_feature("phase2_max", STEP_MS)
-    unread = "" if math.isfinite(by[-2.0][2]) else (f"not read: the {model.name} model has no state that marks the "
-                                                   f"end of phase 2 (its T2 is read 5 ms after the step)")
+    unread = T2_NOT_APPLICABLE.format(model=model.name) if no_phase2 else ""
     o.metrics.append(Metric("phase 2 after -2 nm", by[-2.0][2], 0.5 * (lo + hi), "ms",
                             f"{source} (the middle of 2-5 ms)", unread))
-    o.metrics.append(Metric("T2 after -2 nm", by[-2.0][1], math.nan, "T0",
-                            "FHS 1977: T2 stays near T0 for small steps"))
+    o.metrics.append(Metric("T2 after -2 nm", math.nan if no_phase2 else by[-2.0][1], math.nan, "T0",
+                            "FHS 1977: T2 stays near T0 for small steps", unread))
     o.curves["T1"] = (np.array(LADDER_NM), np.array(T1))
-    o.curves["T2"] = (np.array(LADDER_NM), np.array(T2))
+    if not no_phase2:
+        o.curves["T2"] = (np.array(LADDER_NM), np.array(T2))
     return o
+
+
+#: T2 is the tension where phase 2, the quick recovery, ends, as the model marks that end (its phase2_duration:
+#: the thesis's x_bar back at x_bar_0, hs1971's plateau); a model whose recovery has no such end has no T2
+T2_NOT_APPLICABLE = ("not applicable: {model} has no phase 2 (no quick recovery that ends apart from the slow one), "
+                     "so no T2; a sample 5 ms after the step would be a point on its slow recovery")
 
 
 def _fhs_points():
@@ -219,9 +237,11 @@ def tetanus_rise(model, params) -> Outcome:
         raise Unsupported(str(err)) from None
     T = r.tension / r.T0
     o = Outcome()
-    o.metrics.append(Metric("90% rise time", rise_time(r.t, T, 0.9, 0.0), math.nan, "ms",
-                            "no bundled reference (the thesis's own Fig. 5.1 shape only)"))
-    o.metrics.append(Metric("tension at 500 ms", float(T[-1]), 1.0, "T0", "a fused tetanus reaches T0"))
+    o.metrics.append(Metric("90% rise time", rise_time(r.t, T, 0.9, 0.0), ref.TETANUS_RISE_MS, "ms",
+                            ref.TETANUS_RISE_SOURCE))
+    o.metrics.append(Metric("tension at 500 ms", float(T[-1]), 1.0, "T0", "a fused tetanus reaches T0",
+                            ranks="no: every model's tension is relative to its own isometric tension, which a "
+                                  "fused tetanus reaches by definition"))
     o.curves["model"] = (r.t, T)
     return o
 
@@ -245,13 +265,17 @@ def load_steps(model, params) -> Outcome:
         speeds.append(u)
         o.metrics.append(Metric(f"shortening speed under {load:g} T0", u, float(ref.hill_speed(load)), "V_m",
                                 ref.HILL_SOURCE + " (inverted)"))
+    for a, source in ref.REFERENCES_FV:
+        hill = ref.hill_speed(np.array(LOADS), a)
+        o.metrics.append(Metric(f"rms error against Hill's hyperbola, a/P0 = {a:g}, inverted",
+                                float(np.sqrt(np.mean((np.array(speeds) - hill) ** 2))), 0.0, "V_m", source))
     o.curves["model"] = (np.array(LOADS), np.array(speeds))
     return o
 
 
 def _hill_speed_curve():
     p = np.linspace(0.0, 1.0, 101)
-    return {"Hill 1938 (a/P0 = 0.18)": (p, ref.hill_speed(p))}
+    return {f"Hill's hyperbola, a/P0 = {a:g}": (p, ref.hill_speed(p, a)) for a, _ in ref.REFERENCES_FV}
 
 
 # --- energetics -----------------------------------------------------------------------------------------------
@@ -293,10 +317,32 @@ EXPERIMENTS = {e.name: e for e in (
 
 def run_experiment(experiment: Experiment, model, params) -> tuple[Outcome | None, str]:
     """(outcome, "") or (None, why the model cannot do it). A model that fails on the experiment's protocol
-    (a refusal, a numerical failure) says so the same way, with its one-line message."""
+    (a refusal, a numerical failure) says so the same way, with its one-line message. A metric the model
+    declares an identity of its own (``compare_identities``) does not rank."""
     try:
-        return experiment.run(model, params), ""
+        outcome = experiment.run(model, params)
     except (Unsupported, ModelCannot) as err:
         return None, f"not supported: {err}"
     except PowerstrokeError as err:
         return None, f"failed: {err}"
+    outcome.metrics = [_own_identity(model, experiment.name, m) for m in outcome.metrics]
+    return outcome, ""
+
+
+def _own_identity(model, experiment: str, metric: Metric) -> Metric:
+    """``metric`` marked not ranking where the model says it is one of its own inputs: ``compare_identities``
+    maps an experiment's name, or "experiment: metric", to why."""
+    why = model.compare_identities.get(f"{experiment}: {metric.name}") or model.compare_identities.get(experiment)
+    return replace(metric, ranks=f"no: for {model.name} an identity: {why}") if why and not metric.ranks else metric
+
+
+def rank(rows: list[dict]) -> None:
+    """Each ranking metric's rank among the models that have it (1: the smallest |error|), in place: the rows of
+    report.rows_of, grouped by experiment, metric and parameters; a row that cannot rank gets none."""
+    groups: dict = {}
+    for row in rows:
+        if row["ranks"] == "yes":
+            groups.setdefault((row["experiment"], row["metric"], row["parameters"]), []).append(row)
+    for group in groups.values():
+        for i, row in enumerate(sorted(group, key=lambda r: abs(float(r["error"])))):
+            row["rank"] = str(i + 1)

@@ -11,7 +11,8 @@ from pathlib import Path
 
 from ..report.html import Html, fill, join
 
-COLUMNS = ("model", "parameters", "experiment", "metric", "value", "reference", "error", "unit", "source", "note")
+COLUMNS = ("model", "parameters", "experiment", "metric", "value", "reference", "error", "unit", "source", "note",
+           "ranks", "rank")
 MARKERS = ("o", "s", "^", "D", "v", "P")  #: one per model
 REFERENCE_MARKERS = ("x", "+", "*")  #: reference points (lines for curves)
 
@@ -24,12 +25,13 @@ def rows_of(results, fitted=None) -> list[dict]:
         which = (fitted or {}).get(model.name, "published")
         if outcome is None:
             rows.append(dict(model=model.name, parameters=which, experiment=experiment.name, metric="", value="",
-                             reference="", error="", unit="", source="", note=note))
+                             reference="", error="", unit="", source="", note=note, ranks="", rank=""))
             continue
         for m in outcome.metrics:
             rows.append(dict(model=model.name, parameters=which, experiment=experiment.name, metric=m.name,
                              value=_num(m.value), reference=_num(m.reference), error=_num(m.error), unit=m.unit,
-                             source=m.source, note=m.note))
+                             source=m.source, note=m.note, ranks=m.ranks or ("yes" if _num(m.error) else ""),
+                             rank=""))
     return rows
 
 
@@ -85,7 +87,10 @@ font-size:90%}td,th{border:1px solid #ccc;padding:2px 6px;text-align:left}td.n{t
 <p>$meta</p>
 <p>Every model through the same protocols and the same analysis (powerstroke compare), against the bundled
 reference data; the same rows as <a href='comparison.csv'>comparison.csv</a>. A model that cannot do an
-experiment says why.</p>
+experiment says why. Each reference names its source and value; a metric is ranked (1: the smallest |error|)
+only where it can separate models, and says why not where it cannot (a bound every model meets, a model's own
+input). Force-velocity and load steps are scored against Hill's hyperbola at two curvatures, the thesis's
+a/P0 = 0.18 and the 0.25 Huxley 1957 fitted: a ranking that changes between them depends on the reference.</p>
 $sections
 </body></html>"""
 
@@ -93,7 +98,7 @@ SECTION = """<h2>$title</h2>
 <img alt='$name' src='data:image/png;base64,$png'>
 <p><a href='$name.svg'>SVG</a></p>
 <table><tr><th>model</th><th>metric</th><th>value</th><th>reference</th><th>error</th><th>unit</th><th>source</th>
-</tr>$rows</table>
+<th>rank (1: closest)</th></tr>$rows</table>
 """
 
 
@@ -112,7 +117,8 @@ def write_html(path: Path, experiments, pngs: dict, rows: list[dict], meta: str)
                                   m=row["model"], metric=row["metric"], note=row["note"]))
             else:
                 cells.append(fill("<tr><td>$model</td><td>$metric</td><td class='n'>$value</td><td class='n'>$reference"
-                                  "</td><td class='n'>$error</td><td>$unit</td><td>$source</td></tr>",
+                                  "</td><td class='n'>$error</td><td>$unit</td><td>$source</td><td>$rank</td></tr>",
+                                  rank=row["rank"] or (row["ranks"] if row["ranks"] != "yes" else ""),
                                   **{k: row[k] for k in ("model", "metric", "value", "reference", "error", "unit",
                                                          "source")}))
         sections.append(fill(SECTION, title=experiment.title, name=experiment.name,

@@ -66,6 +66,9 @@ class Model(ABC):
     name: ClassVar[str]  #: registry key, e.g. "huxley1957"
     title: ClassVar[str]  #: e.g. "Huxley 1957 sliding-filament model"
     citation: ClassVar[str]  #: the paper its equations and parameter set come from
+    #: compare's metrics that are this model's own inputs, so cannot rank it: an experiment's name, or
+    #: "experiment: metric", -> why (compare/experiments.py)
+    compare_identities: ClassVar[dict] = {}
     states: ClassVar[tuple[str, ...]]  #: the kernels' state vector, in order
     controls: ClassVar[frozenset[str]] = frozenset({LENGTH, LOAD})
     conditions: ClassVar[frozenset[str]] = frozenset()  #: which of CONDITIONS it responds to

@@ -81,7 +81,7 @@ def reproduce(out_dir: Path, params: ParameterSet | None = None, figures=None, p
     checks = [c for c in ALL_CHECKS if c.figure in numbers or (c.figure == "" and figures is None)]
     if child is not None:
         child.wait()  # its engines are on disk now (or it failed: they compile here, as without it)
-    results = {name: tuple(run_checks(p, checks)) for name, p in sets.items()}
+    results = _run_checks_on_sets(sets, checks)
     fits = _refits(params, progress) if figures is None else []
     meta = {
         "powerstroke": _version(),
@@ -134,6 +134,32 @@ def _prepare_engines(models):
         return None
     return subprocess.Popen([sys.executable, "-c", _WARM, *models], stdout=subprocess.DEVNULL,
                             stderr=subprocess.DEVNULL)
+
+
+def _run_checks_on_sets(sets: dict, checks: list) -> dict:
+    """run_checks of ``checks`` under each set: the sets after the first in forked children, side by side with the
+    first here on a machine with more than one core (the two sets' checks take about 5 s each, warm), else one
+    after another. A child returns only the values; the results are built here from the same checks."""
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor
+
+    from .._machine import cores
+
+    names = list(sets)
+    if len(names) < 2 or cores() < 2 or "fork" not in multiprocessing.get_all_start_methods():
+        return {name: tuple(run_checks(sets[name], checks)) for name in names}
+    with ProcessPoolExecutor(max_workers=len(names) - 1, mp_context=multiprocessing.get_context("fork")) as pool:
+        later = {name: pool.submit(_check_values, sets[name], tuple(ALL_CHECKS.index(c) for c in checks))
+                 for name in names[1:]}
+        results = {names[0]: tuple(run_checks(sets[names[0]], checks))}
+        for name, future in later.items():
+            results[name] = tuple(CheckResult(c, v, sets[name]) for c, v in zip(checks, future.result()))
+    return {name: results[name] for name in names}
+
+
+def _check_values(params: ParameterSet, indices: tuple[int, ...]) -> list[float]:
+    """In a forked child: the values of ALL_CHECKS[i] for each index under ``params`` (floats pickle; checks do not)."""
+    return [r.value for r in run_checks(params, [ALL_CHECKS[i] for i in indices])]
 
 
 def _refits(params: ParameterSet, progress=None):

@@ -19,6 +19,14 @@ class HillModel(Model):
     title = "Hill-type muscle (Thelen 2003, OpenSim's Thelen2003Muscle) per half-sarcomere"
     citation = ("Thelen DG (2003) J Biomech Eng 125:70-77; Hill AV (1938) Proc R Soc B 126:136-195; "
                 "Gordon, Huxley & Julian (1966) J Physiol 184:170-192")
+    compare_identities = {
+        "force-length": "its force-length curve is drawn through Gordon's corners (data/gordon1966_corners.csv), "
+                        "the reference it is scored against",
+        "force-velocity: rms error against Hill's hyperbola, a/P0 = 0.25, 0.1-0.9 V_m":
+            "its Af = 0.25 makes its shortening force-velocity this hyperbola (Thelen 2003 Eq. 6)",
+        "load-steps: rms error against Hill's hyperbola, a/P0 = 0.25, inverted":
+            "its Af = 0.25 makes its shortening force-velocity this hyperbola (Thelen 2003 Eq. 6)",
+    }
     states = ("activation", "ce_length", "length", "velocity")
     controls = frozenset({LENGTH, LOAD})
     conditions = frozenset({"sarcomere_length_um"})

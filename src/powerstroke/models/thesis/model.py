@@ -28,7 +28,14 @@ class ThesisModel(Model):
     name = "thesis"
     title = "two-state cross-bridge model with a power balance (the thesis)"
     citation = ("An approach for studying and modeling cross-bridge behavior in skeletal muscle contraction "
-                "(thesis, Institut de genie biomedical, Ecole Polytechnique)")
+                "(thesis, Institut de genie biomedical, Ecole Polytechnique; the OCR'd title page leaves "
+                "the author's name blank after 'par' and prints no year; its latest references are of 1991)")
+    compare_identities = {
+        "energetics: isometric energy rate": "E0 = 0.0625 T0 V_m is an input (Sec. 4.5.2, Hill 1964)",
+        "force-length: tension at 1.27 um": "Eq. 4.9's A02 put the zero of overlap at Gordon's corner",
+        "force-length: tension at 3.65 um": "Eq. 4.9's A02 put the zero of overlap at Gordon's corner",
+        "tetanus-rise: 90% rise time": "A90 and A91 'were chosen to match' the 200 ms rise (Sec. 5.2, line 1218)",
+    }
     states = ("N_s", "x_bar", "slack", "v_a", "length")
     conditions = frozenset({"pca", "atp_mM", "sarcomere_length_um", "temperature_C"})
     observables = (
