@@ -42,9 +42,10 @@ def registry():
 def to_internal(text: str | float | int, unit: str, name: str) -> float:
     """Convert a user-written quantity such as ``"2.1 um/s"`` to the internal ``unit``.
 
-    A bare number is accepted only for dimensionless parameters (``unit`` of "" or "1"), and a
-    bare unit never (pint reads "um/s" as 1 um/s). Raises ParameterError naming the parameter and
-    the allowed dimension.
+    A quantity is ``NUMBER [UNIT]`` and nothing else: no arithmetic ("2**10", "10 ms + 10 ms"), no dates,
+    no bare unit (pint reads "um/s" as 1 um/s). A bare number is accepted only for dimensionless
+    parameters (``unit`` of "", "1" or "rad"), which refuse every unit ("4.5 %" is not pCa 0.045) but an
+    angle's. Raises ParameterError naming the parameter and the allowed form.
     """
     dimensionless = unit in ("", "1", "rad")
     if isinstance(text, bool):
@@ -55,41 +56,85 @@ def to_internal(text: str | float | int, unit: str, name: str) -> float:
                 f"{name}: a unit is required (for example \"{text} {unit}\"); bare numbers are only "
                 "accepted for dimensionless parameters"
             )
-        return float(text)
+        return _float(text, name)
+    if not isinstance(text, str):  # a TOML date or time, a list, a table
+        what = type(text).__name__
+        what = {"date": "a date", "datetime": "a date and time", "time": "a time of day", "list": "a list",
+                "dict": "a table"}.get(what, what)
+        raise ParameterError(f"{name}: expected {_form(unit)}, got {what} ({text})"[:300])
+    match = _QUANTITY.fullmatch(text)
+    if match is None:
+        if not _STARTS_WITH_NUMBER.match(text) and _is_unit(text):
+            raise ParameterError(f"{name}: {text!r} has no number; write the value and its unit, like \"2.1 {unit or '1'}\"")
+        if not _STARTS_WITH_NUMBER.match(text):
+            raise ParameterError(f"{name}: cannot read {text!r} as a quantity; write it like \"2.1 {unit or '1'}\"")
+        raise ParameterError(f"{name}: cannot read {text!r} as a quantity; expected {_form(unit)} (a number and "
+                             f"a unit, no arithmetic)")
+    number, unit_text = match.group("number"), (match.group("unit") or "").strip()
+    value = _float(number, name)
+    if not unit_text:
+        if not dimensionless:
+            raise ParameterError(f"{name}: {text!r} has no unit; a unit is required (for example \"{text} {unit}\")")
+        return value
     import pint
 
     ureg = registry()
+    if not _UNIT_ONLY.fullmatch(_EXPONENT.sub("", _RECIPROCAL.sub("", unit_text, count=1))):
+        raise ParameterError(f"{name}: cannot read {text!r} as a quantity; expected {_form(unit)} (a number and "
+                             f"a unit, no arithmetic)")
     try:
-        quantity = _parse(ureg, str(text).strip())
+        units = ureg.parse_units(unit_text)
     except Exception:
         raise ParameterError(f"{name}: cannot read {text!r} as a quantity; write it like \"2.1 {unit or '1'}\"") from None
-    if not _STARTS_WITH_NUMBER.match(str(text)):
-        raise ParameterError(f"{name}: {text!r} has no number; write the value and its unit, like \"2.1 {unit or '1'}\"")
-    if not isinstance(quantity, pint.Quantity):  # pint returns a plain number for "3"
-        quantity = ureg.Quantity(float(quantity), "")
-    if quantity.dimensionless and not dimensionless:
-        raise ParameterError(
-            f"{name}: {text!r} has no unit; a unit is required (for example \"{text} {unit}\")"
-        )
+    if unit in ("", "1"):
+        if units.dimensionless:  # "4.5 %" is not pCa 0.045, "4.5 rad" not a number in disguise
+            raise ParameterError(f"{name}: {text!r} has a unit; a dimensionless value takes none (no % or rad): "
+                                 f"write the plain number")
+        raise ParameterError(f"{name}: {text!r} has the wrong dimension; expected a number (dimensionless)")
+    if unit == "rad" and str(units) not in _ANGLES:
+        raise ParameterError(f"{name}: {text!r} is not an angle; expected a number in rad, or with an angle's "
+                             f"unit (rad, deg)")
+    if units.dimensionless and unit_text and not dimensionless:
+        raise ParameterError(f"{name}: {text!r} has the wrong dimension; expected a quantity convertible to {unit}")
     try:
-        return float(quantity.to(unit or "").magnitude)
+        return float(ureg.Quantity(value, units).to(unit or "").magnitude)
     except pint.DimensionalityError:
         expected = f"a quantity convertible to {unit}" if unit else "a number (dimensionless)"
         raise ParameterError(f"{name}: {text!r} has the wrong dimension; expected {expected}") from None
+    except OverflowError:
+        raise ParameterError(f"{name}: {text!r} is too large; expected a finite number") from None
+
+
+def _is_unit(text: str) -> bool:
+    try:
+        registry().parse_units(text.strip())
+    except Exception:
+        return False
+    return True
+
+
+def _form(unit: str) -> str:
+    return f'a quantity "NUMBER {unit}" such as "2.1 {unit}"' if unit not in ("", "1") else "a number such as 2.1"
+
+
+def _float(number, name: str) -> float:
+    try:
+        return float(number)
+    except OverflowError:  # an integer of 400 digits: refused as what it is, not a traceback
+        raise ParameterError(f"{name}: {str(number)[:20]}... is too large; expected a finite number") from None
 
 
 #: a quantity begins with its number (pint would read a bare "um/s" as 1 um/s): digits, or inf/nan to refuse later
 _STARTS_WITH_NUMBER = re.compile(r"\s*[+-]?(\d|\.\d|inf|nan)", re.IGNORECASE)
-
-
-def _parse(ureg, text: str):
-    import pint
-
-    try:
-        return ureg.Quantity(text)
-    except pint.errors.OffsetUnitCalculusError:  # "8.1 degC": number and offset unit, not a product
-        number, _, unit = text.partition(" ")
-        return ureg.Quantity(float(number), unit.strip())
+#: NUMBER [UNIT]: the number as Python's float reads it (inf and nan are refused later, as not finite); the unit
+#: after a space, or straight after the number if it begins with a letter ("2nm")
+_QUANTITY = re.compile(r"\s*(?P<number>[+-]?(?:(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?|inf(?:inity)?|nan))"
+                       r"(?P<unit>(?:\s+|(?=[^\W\d_]|[%°µ(]))\S.*?)?\s*", re.IGNORECASE)
+_RECIPROCAL = re.compile(r"^1\s*/")  #: "1/mM"
+_EXPONENT = re.compile(r"(\^|\*\*)\s*[+-]?\d+(\.\d+)?")  #: "cm^-2", "ms**2"
+#: what is left of a unit: names, products, quotients, parentheses; no number, no sum, no difference
+_UNIT_ONLY = re.compile(r"[^\W\d]*(?:[^\W\d]|[\s*/·()%°µΩ])*")
+_ANGLES = {"radian", "degree", "milliradian", "microradian", "arcminute", "arcsecond"}
 
 
 def from_quantity(value, unit: str, name: str):

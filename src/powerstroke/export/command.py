@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import re
 from pathlib import Path
 
 from ..errors import InputError
@@ -20,7 +21,9 @@ def add_export_parser(subparsers, quantity) -> argparse.ArgumentParser:
     p.add_argument("--muscle", choices=tuple(MUSCLE_NAMES), default="millard2012",
                    help="Millard2012EquilibriumMuscle (default: every curve property fitted) or DeGrooteFregly2016Muscle "
                    "(fixed curve shapes: a width scale and max_contraction_velocity fitted)")
-    p.add_argument("--name", default="powerstroke_thesis", help="the muscle's name (default powerstroke_thesis)")
+    p.add_argument("--name", default="powerstroke_thesis", type=_object_name,
+                   help="the muscle's name: a letter or _, then letters, digits, _ - . (at most 100; default "
+                   "powerstroke_thesis)")
     p.add_argument("--optimal-fiber-length", type=quantity("m", (1e-6, 10.0)), default=0.01, metavar="M",
                    help="fibre length at the fitted optimal sarcomere length, in m or with a unit (default 0.01)")
     p.add_argument("--max-isometric-force", type=quantity("N", (1e-9, 1e7)), default=None, metavar="N",
@@ -29,6 +32,18 @@ def add_export_parser(subparsers, quantity) -> argparse.ArgumentParser:
                    help="of the rigid tendon, in m or with a unit (default 0.001)")
     add_parameter_options(p)
     return p
+
+
+#: a name OpenSim takes as a component's and that needs no escaping anywhere: OpenSim's ComponentPath refuses
+#: slashes, *, + and white space in names; powerstroke keeps to this narrower, portable set
+NAME_PATTERN = re.compile(r"[A-Za-z_][A-Za-z0-9_.-]{0,99}")
+
+
+def _object_name(text: str) -> str:
+    if not NAME_PATTERN.fullmatch(text):
+        raise argparse.ArgumentTypeError(f"{text[:40]!r} is not a muscle name; allowed: a letter or _, then letters, "
+                                         "digits, _ - . (at most 100 characters)")
+    return text
 
 
 def run_export(args) -> int:
@@ -41,7 +56,10 @@ def run_export(args) -> int:
         raise InputError(f"--out {args.out}: no such folder {str(args.out.parent)!r}")
     fit = fit_muscle(MUSCLE_NAMES[args.muscle], parameters_from_args(args))
     text = osim_fragment(fit, args.name, args.optimal_fiber_length, args.max_isometric_force, args.tendon_slack_length)
-    args.out.write_text(text, encoding="utf-8")
+    from ..output import Outputs
+
+    with Outputs() as out:  # a full disk leaves no 0-byte .osim, and the message names it
+        out.write(args.out, lambda tmp: tmp.write_text(text, encoding="utf-8"))
     print(fit.summary())
     print(f"wrote {args.out}")
     return 0

@@ -21,12 +21,12 @@ import math
 from dataclasses import dataclass, field, replace
 from functools import lru_cache
 from types import MappingProxyType
-from xml.sax.saxutils import escape
+from xml.etree import ElementTree as ET
 
 import numpy as np
 
 from .._frozen import lock
-from ..errors import NumericalError
+from ..errors import InputError, NumericalError
 from ..model.steady import steady_state
 from ..parameters import THESIS
 from ..parameters.thesis import T0_STRESS_N_M2  # the default max_isometric_force: 1 cm^2 of fibre
@@ -248,6 +248,13 @@ def fit_muscle(muscle: str = MILLARD, params=THESIS) -> MuscleFit:
     if muscle not in MUSCLES:
         raise ValueError(f"muscle must be one of {', '.join(MUSCLES)}, got {muscle!r}")
     c = steady_curves(params)
+    lo, hi = SARCOMERE_LENGTHS_UM[0], SARCOMERE_LENGTHS_UM[-1]
+    if c.sarcomere_length.size < 10 or not np.all(np.isfinite(c.force_velocity)):
+        why = (f"only {c.sarcomere_length.size} of {SARCOMERE_LENGTHS_UM.size} sarcomere lengths from {lo:g} to {hi:g} um "
+               "have isometric tension (at least 10 are needed)" if c.sarcomere_length.size < 10 else
+               "the isometric tension at 2.1 um sarcomere length, where the force-velocity curve is taken, is 0")
+        raise InputError(f"the parameters given (--params, --set) leave no curve to fit: {why}; A03 sets the "
+                         "force-length optimum (a quarter of the optimal sarcomere length, 525 nm in the thesis)")
     zero_speed = float(np.max(np.abs(c.velocity)))  # [um/s] the zero-tension speed, the first velocity fitted
     if muscle == DGF:
         fl_names, fl_table = ["active_force_width_scale"], {"active_force_width_scale": (1.0, 1.0, 10.0)}
@@ -294,21 +301,24 @@ def osim_fragment(fit: MuscleFit, name: str = "powerstroke_thesis", optimal_fibe
              "fiber_damping": 0.0}
     if fit.muscle == DGF:
         props.update(fit.force_length, ignore_passive_fiber_force=True)
-    lines = ['<?xml version="1.0" encoding="UTF-8" ?>', '<OpenSimDocument Version="40000">',
-             f"\t<!--{escape(fit.summary())}. optimal_fiber_length is the fibre's length at "
-             f"{fit.optimal_sarcomere_length_um:.6g} um sarcomere length. Written by powerstroke (export-opensim).-->",
-             f'\t<{fit.muscle} name="{escape(name)}">']
-    lines += [f"\t\t{_element(k, v)}" for k, v in props.items()]
+    # a real XML writer: the name, whatever it holds, is an attribute's text (never markup)
+    root = ET.Element("OpenSimDocument", Version="40000")
+    note = (f"{fit.summary()}. optimal_fiber_length is the fibre's length at {fit.optimal_sarcomere_length_um:.6g} um "
+            "sarcomere length. Written by powerstroke (export-opensim).")
+    root.append(ET.Comment(note.replace("--", "- -")))  # "--" may not appear in an XML comment
+    muscle = ET.SubElement(root, fit.muscle, name=name)
+    _elements(muscle, props)
     if fit.muscle == MILLARD:
-        lines += ["\t\t<ActiveForceLengthCurve>"]
-        lines += [f"\t\t\t{_element(k, v)}" for k, v in {**fit.force_length, "minimum_value": MINIMUM_VALUE}.items()]
-        lines += ["\t\t</ActiveForceLengthCurve>", "\t\t<ForceVelocityCurve>"]
-        lines += [f"\t\t\t{_element(k, v)}" for k, v in fit.force_velocity.items()]
-        lines += ["\t\t</ForceVelocityCurve>"]
-    lines += [f"\t</{fit.muscle}>", "</OpenSimDocument>", ""]
-    return "\n".join(lines)
+        _elements(ET.SubElement(muscle, "ActiveForceLengthCurve"), {**fit.force_length, "minimum_value": MINIMUM_VALUE})
+        _elements(ET.SubElement(muscle, "ForceVelocityCurve"), fit.force_velocity)
+    ET.indent(root, space="\t")
+    return '<?xml version="1.0" encoding="UTF-8" ?>\n' + ET.tostring(root, encoding="unicode") + "\n"
 
 
-def _element(key: str, value) -> str:
-    text = ("true" if value else "false") if isinstance(value, bool) else repr(float(value))
-    return f"<{key}>{text}</{key}>"
+def _elements(parent, values) -> None:
+    for key, value in values.items():
+        ET.SubElement(parent, key).text = _text(value)
+
+
+def _text(value) -> str:
+    return ("true" if value else "false") if isinstance(value, bool) else repr(float(value))

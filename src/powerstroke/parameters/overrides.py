@@ -2,10 +2,10 @@
 
 from __future__ import annotations
 
-import tomllib
 from pathlib import Path
 
-from ..errors import ParameterError
+from ..errors import InputError, ParameterError
+from ..textfiles import read_toml
 from ._spec import ParameterSet, unknown_parameter_message
 
 
@@ -20,12 +20,14 @@ def load_parameter_file(path: str | Path, base: ParameterSet) -> ParameterSet:
     """
     path = Path(path)
     try:
-        data = tomllib.loads(path.read_text(encoding="utf-8-sig"))  # a byte-order mark is dropped
+        data = read_toml(path.read_text(encoding="utf-8-sig"), str(path))  # a byte-order mark is dropped
+    except InputError as err:
+        raise ParameterError(str(err)) from None
     except FileNotFoundError:
         raise ParameterError(f"{path}: no such parameter file") from None
     except IsADirectoryError:
         raise ParameterError(f"{path}: is a directory, not a parameter file") from None
-    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as err:
+    except UnicodeDecodeError as err:
         raise ParameterError(f"{path}: not valid TOML ({err})") from None
     table = data
     if "parameters" in data:

@@ -21,13 +21,12 @@ file, the key and what is allowed; the fields and their limits are those declare
 from __future__ import annotations
 
 import csv
-import json
 import math
-import tomllib
 from numbers import Real
 from pathlib import Path
 
 from ..errors import InputError, ParameterError
+from ..textfiles import check_limits, read_json, read_toml
 from ..units import to_internal
 from .myosim import looks_like_myosim, protocol_from_myosim
 from .schema import (HALF_SARCOMERE_NM, MUSCLE_LENGTH, REQUIRED, STEP_KINDS, LengthTrace, LoadClamp, Protocol,
@@ -81,6 +80,8 @@ class _Reader:
     def convert(self, raw, spec: Spec, label: str) -> float:
         if isinstance(raw, bool) or not isinstance(raw, (str, Real)):
             self.fail(label, f"expected {spec.expected}; got {_kind(raw)}")
+        if isinstance(raw, int) and abs(raw) > 10**308:  # math.isfinite would raise OverflowError
+            self.fail(label, f"an integer of {len(str(abs(raw)))} digits is too large; expected {spec.expected}")
         if isinstance(raw, Real) and not math.isfinite(raw):
             self.fail(label, f"must be finite, got {raw}")
         try:
@@ -130,22 +131,19 @@ def load_protocol(path: str | Path) -> Protocol:
         text = _read_text(path)
         if not is_json and (looks_like_myosim(text) or (path.suffix.lower() == ".txt" and not text.strip())):
             return protocol_from_myosim(text, origin)  # a per-time-step table, recognised by its header
-        data = json.loads(text) if is_json else tomllib.loads(text)
+        data = read_json(text, origin) if is_json else read_toml(text, origin)
     except FileNotFoundError:
         raise InputError(f"{origin}: no such protocol file") from None
     except OSError as err:
         raise InputError(f"{origin}: cannot read the protocol file ({err.strerror})") from None
     except UnicodeDecodeError as err:
         raise InputError(f"{origin}: not valid {'JSON' if is_json else 'TOML'} ({err})") from None
-    except tomllib.TOMLDecodeError as err:
-        raise InputError(f"{origin}: not valid TOML ({err})") from None
-    except json.JSONDecodeError as err:
-        raise InputError(f"{origin}: not valid JSON ({err})") from None
     return protocol_from_dict(data, origin=origin, base_dir=path.parent)
 
 
 def protocol_from_dict(data: dict, origin: str = "<protocol>", base_dir: Path | None = None) -> Protocol:
     r = _Reader(origin)
+    check_limits(data, origin)  # a dict from a caller: nested no deeper than a file may be
     if not isinstance(data, dict):
         r.fail("protocol", "a protocol is a table with [protocol] and [[step]] tables")
     r.no_unknown(data, {"protocol", "step", "activation", "series"}, "")

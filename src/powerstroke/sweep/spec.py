@@ -32,11 +32,11 @@ from __future__ import annotations
 import hashlib
 import json
 import math
-import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 
 from ..errors import InputError, PowerstrokeError
+from ..textfiles import read_json, read_toml
 from ..units import to_internal
 
 SAMPLINGS = ("grid", "random", "latin", "sobol", "saltelli")
@@ -134,12 +134,12 @@ def load_sweep(path: str | Path) -> Sweep:
     r = _Reader(str(path))
     try:
         text = path.read_text(encoding="utf-8-sig")
-        data = tomllib.loads(text)
+        data = read_toml(text, str(path))
     except FileNotFoundError:
         raise InputError(f"{path}: no such sweep spec") from None
     except OSError as err:
         raise InputError(f"{path}: cannot read the sweep spec ({err.strerror})") from None
-    except (UnicodeDecodeError, tomllib.TOMLDecodeError) as err:
+    except UnicodeDecodeError as err:
         raise InputError(f"{path}: not valid TOML ({err})") from None
     r.no_unknown(data, {"sweep", "vary", "experiment", "protocol"}, "")
     head = r.table(data, "sweep")
@@ -286,7 +286,9 @@ def _protocol(r: _Reader, data: dict, folder: Path, model):
         file = folder / r.text(table, "file", "protocol")
         try:
             text = file.read_text(encoding="utf-8-sig")
-            protocol = json.loads(text) if file.suffix.lower() == ".json" else tomllib.loads(text)
+            protocol = read_json(text, str(file)) if file.suffix.lower() == ".json" else read_toml(text, str(file))
+        except InputError as err:
+            r.fail("protocol.file", str(err))
         except (OSError, ValueError) as err:
             r.fail("protocol.file", f"cannot read {file} ({getattr(err, 'strerror', None) or err})")
         base, origin = file.parent, str(file)

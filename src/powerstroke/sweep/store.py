@@ -24,9 +24,20 @@ def chunk_path(store: Path, k: int) -> Path:
 
 
 def _atomic(path: Path, write) -> None:
+    """``write`` to a temporary name beside ``path``, renamed into place; on a failure (a full disk) the temporary
+    file is removed and the error names ``path``."""
+    from ..output import OutputError
+
     tmp = path.with_name(f"{TMP}{os.getpid()}-{path.name}")
-    write(tmp)
-    os.replace(tmp, path)
+    try:
+        write(tmp)
+        os.replace(tmp, path)
+    except OSError as err:
+        tmp.unlink(missing_ok=True)
+        raise OutputError(f"cannot write {path}: {err.strerror or err}") from None
+    except BaseException:  # Ctrl-C: no temporary file left either
+        tmp.unlink(missing_ok=True)
+        raise
 
 
 def read_meta(store: Path) -> dict:
@@ -57,13 +68,22 @@ def prepare(store: Path, sweep: Sweep, n_points: int, n_chunks: int, create: boo
     elif not create:
         return set()
     else:
+        created = [p for p in (store, *store.parents) if not p.exists()]
         store.mkdir(parents=True, exist_ok=True)
         meta = {"fingerprint": sweep.fingerprint, "spec_path": str(sweep.path), "spec": sweep.text,
                 "identity": sweep.identity, "parameters": sweep.parameters, "version": __version__,
                 "axes": [{"name": a.name, "kind": a.kind, "unit": a.unit, "scale": a.scale} for a in sweep.axes],
                 "outputs": sweep.outputs, "figure": sweep.figure, "sampling": sweep.sampling,
                 "n_points": n_points, "n_chunks": n_chunks, "chunk_size": sweep.chunk_size}
-        _atomic(store / META, lambda tmp: tmp.write_text(json.dumps(meta, indent=1)))
+        try:
+            _atomic(store / META, lambda tmp: tmp.write_text(json.dumps(meta, indent=1)))
+        except BaseException:  # the folders this call made go too: nothing is left of a store never begun
+            for folder in created:
+                try:
+                    folder.rmdir()
+                except OSError:
+                    break
+            raise
     for p in store.glob(f"{TMP}*"):  # a write cut short by a kill
         p.unlink(missing_ok=True)
     return {k for k in range(n_chunks) if chunk_path(store, k).exists()}
