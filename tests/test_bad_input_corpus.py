@@ -43,6 +43,7 @@ def test_the_corpus_holds_at_least_150_distinct_cases():
 @pytest.mark.parametrize("case", CASES)
 def test_bad_input_is_refused_in_one_line_and_nothing_is_written(case, tmp_path, monkeypatch, capsys):
     for name, text in case.get("files", {}).items():
+        (tmp_path / name).parent.mkdir(parents=True, exist_ok=True)  # "o/summary.json": a folder holding a file
         (tmp_path / name).write_text(text, encoding="utf-8")
     for name, text in case.get("latin1", {}).items():
         (tmp_path / name).write_text(text, encoding="latin-1")  # not valid UTF-8

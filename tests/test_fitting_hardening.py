@@ -44,8 +44,14 @@ def _cli_refuses(tmp_path, capsys, text, *fragments):
 # --- fewer distinct points than parameters + 1 -------------------------------------------------
 
 def test_three_identical_rows_are_refused_naming_the_file_points_and_parameters(tmp_path, capsys):
-    # was: fitted with "-1 degree(s) of freedom", exit 0
+    # was: fitted with "-1 degree(s) of freedom", exit 0; a row given twice is refused as such (issue 23)
     _cli_refuses(tmp_path, capsys, "sarcomere_length [um], tension [T0]\n2.1, 1.0\n2.1, 1.0\n2.1, 1.0\n",
+                 "data.csv, line 2 and line 3: the same row twice")
+
+
+def test_replicates_at_one_abscissa_are_counted_as_one_distinct_point(tmp_path, capsys):
+    # replicates that differ in their values are kept, but they add no distinct abscissa
+    _cli_refuses(tmp_path, capsys, "sarcomere_length [um], tension [T0]\n2.1, 1.0\n2.1, 0.99\n2.1, 1.01\n",
                  "1 distinct data point(s) (of 3) for 4 free parameter(s) (A01, A02_short, A02_long, A03)",
                  "at least 5 (one degree of freedom)", "--fit")
 

@@ -123,8 +123,8 @@ LOAD = dict(kind='"load_clamp"', load="0.8", duration='"200 ms"')
 @pytest.mark.parametrize(
     "text, key, fragment",
     [
-        ('[protocol]\nspeed = 1\n' + ACTIVATE, "protocol.speed", "unknown key; allowed: atp, name"),
-        ('[protcol]\n' + ACTIVATE, "protcol", "unknown key; allowed: activation, protocol, series, step"),
+        ('[protocol]\nspeed = 1\n' + ACTIVATE, "protocol.speed", "unknown key; allowed: atp, model, name"),
+        ('[protcol]\n' + ACTIVATE, "protcol", "unknown key; allowed: activation, model, protocol, series, step"),
         (_step(**RELEASE, amplitud='"-4 nm"'), "step[2].amplitud", "unknown key; allowed: amplitude"),
         (_step(**LOAD, weight="0.1"), "step[2].weight", "unknown key"),
         (_step(**{**RELEASE, "amplitude": '"-4 ms"'}), "step[2].amplitude", "wrong dimension"),

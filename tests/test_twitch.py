@@ -81,7 +81,8 @@ def test_the_thesis_model_refuses_stimuli_in_one_line():
 def test_run_refuses_stimuli_for_the_thesis_model_in_one_line(tmp_path, capsys):
     from powerstroke.cli import main
 
-    assert main(["run", str(EXAMPLES / "twitch.toml"), "--out", str(tmp_path / "o")]) != 0
+    # twitch.toml names thesis_twitch (issue 23); --model thesis overrides it, and is refused
+    assert main(["run", str(EXAMPLES / "twitch.toml"), "--model", "thesis", "--out", str(tmp_path / "o")]) == 2
     err = capsys.readouterr().err.strip()
     assert "\n" not in err and "cannot follow the protocol's [activation] stimuli" in err
 

@@ -102,10 +102,12 @@ def build_parser() -> argparse.ArgumentParser:
                      help="a protocol file (TOML, JSON), or a MATMyoSim/FiberSim table recognised by its header")
     run.add_argument("--out", type=Path, required=True, metavar="DIR",
                      help="folder for timeseries.csv/.parquet, summary.json and tension_length.png")
+    run.add_argument("--overwrite", action="store_true",
+                     help="replace the run already in --out (without it a folder holding one is refused)")
     run.add_argument("--sample-ms", type=_quantity("ms"), default=None, metavar="MS",
                      help="keep at most one sample per MS ms outside length steps, and every event and step "
                      "boundary (default: every sample); a run of more than 5e6 samples needs it")
-    add_model_option(run)
+    add_model_option(run, "the protocol file's model key, else thesis")
     add_parameter_options(run)
 
     steps = sub.add_parser("steps", help="Ford-Huxley-Simmons ladder of length steps from an isometric tetanus")
@@ -280,10 +282,16 @@ def _run_protocol(args) -> int:
 
     from .simulation.budget import estimate_run, refuse_too_large
 
+    from .output import refuse_overwriting_a_run
+
     protocol = load_protocol(args.protocol)  # validated before anything is written
+    if args.model is None and protocol.model:  # the file's model; --model overrides it
+        args.model = protocol.model
     p = parameters_from_args(args)
     if args.out.exists() and not args.out.is_dir():
         raise InputError(f"--out {args.out} exists and is not a directory")
+    if args.out.is_dir() and not args.overwrite:
+        refuse_overwriting_a_run(args.out)
     if args.sample_ms is not None and args.sample_ms <= 0:
         raise InputError(f"argument --sample-ms: must be a positive number of ms, got {args.sample_ms:g}")
     estimate = estimate_run(protocol, p, args.sample_ms, args.model)

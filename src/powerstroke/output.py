@@ -147,6 +147,17 @@ def check_file_target(path: Path, option: str) -> None:
         raise InputError(f"{option} {path}: the folder {path.parent} does not exist")
 
 
+RUN_FILES = ("timeseries.csv", "timeseries.parquet", "summary.json", "tension_length.png")  #: what write_run writes
+
+
+def refuse_overwriting_a_run(out_dir: Path, option: str = "--out") -> None:
+    """A folder that already holds a run's files is not written over unless asked (``run --overwrite``)."""
+    held = [name for name in RUN_FILES if (Path(out_dir) / name).exists()]
+    if held:
+        raise InputError(f"{option} {out_dir} already holds a run ({', '.join(held)}); give another folder, or "
+                         "--overwrite to replace it")
+
+
 def write_run(result, out_dir: Path) -> list[Path]:
     """Write ``timeseries.csv``, ``timeseries.parquet`` (if pyarrow is installed), ``summary.json``
     and ``tension_length.png`` into ``out_dir`` (all or none); returns the paths written."""

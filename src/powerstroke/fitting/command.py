@@ -158,6 +158,8 @@ def _starts(items: list[str], base: ParameterSet) -> dict[str, float]:
 
 def format_result(r: FitResult, group: Group | None = None) -> str:
     """The terminal table: estimate, SE, printed thesis value, deviation, flag (internal units)."""
+    from .core import AT_BOUND
+
     title = f"{r.group}" + (f": {group.summary}" if group is not None and group.summary else "")
     state = "converged" if r.converged else "NOT converged"
     lines = [
@@ -171,7 +173,9 @@ def format_result(r: FitResult, group: Group | None = None) -> str:
     for i, name in enumerate(r.names):
         dev = r.deviation[i]
         dev_text = "" if not math.isfinite(dev) else f"{100 * dev:+.1f} %"
-        flag = "not identifiable" if r.not_identifiable[i] else ""
+        # the bound's reason comes last: a reason that begins with it is the only one
+        flag = ("" if not r.not_identifiable[i] else "at bound" if r.identifiability[i].startswith(AT_BOUND)
+                else "not identifiable")
         lines.append(
             f"{name:<10} {r.units[i]:<9} {r.estimates[i]:>12.5g} {_num(r.standard_errors[i]):>10} "
             f"{_printed(r.printed[i]):>12} {dev_text:>10}  {flag}"
@@ -186,7 +190,9 @@ def format_result(r: FitResult, group: Group | None = None) -> str:
         lines.append(f"note: {note}")
     flagged = [name for name, f in zip(r.names, r.not_identifiable) if f]
     if flagged:
-        lines.append(f"warning: not identifiable from these data: {', '.join(flagged)} (reasons above); "
+        bound = any(AT_BOUND in why for why in r.identifiability)
+        lines.append(f"warning: not identifiable from these data{', or at a bound' if bound else ''}: "
+                     f"{', '.join(flagged)} (reasons above); "
                      "a parameter file written with --out says so in a comment")
     return "\n".join(lines)
 

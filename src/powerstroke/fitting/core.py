@@ -39,6 +39,9 @@ The thesis identified its constants with the Levenberg-Marquardt procedure (Pres
   (d) its SE exceeds ``SE_LIMIT`` = 1 times its magnitude (|estimate| for a log-scaled
   parameter, the linear coordinate's unit otherwise): a one-SE interval then spans a factor e,
   or includes zero, and the data do not fix even the parameter's order of magnitude.
+  (e) its estimate is at one of its bounds (within ``BOUND_TOLERANCE`` = 1e-6 of its coordinate's
+  unit): the fit stopped at the bound, not at a minimum of the data's own, and the SE, which assumes
+  a free parameter, says nothing of how far beyond it the data would move it.
   A parameter flagged by (a) or (c) has SE = inf: the data do not bound it.
 - **Enough data.** A fit needs at least n + 1 distinct data points (distinct pairs of series
   label and abscissa; repeated rows add no information) for n free parameters, one degree of
@@ -448,6 +451,9 @@ def fit_model(
     slopes = np.array([c.slope(v) for c, v in zip(coords, estimates)])
     data_scale = float(np.linalg.norm(observed / sigma))
     se, corr, flags, reasons, singular = _statistics(J, r_hat, slopes, names, data_scale)
+    reasons = tuple("; ".join(w for w in (why, _bound_reason(est, lo, hi, c, s0, params.specs[nm].unit)) if w)
+                    for why, est, lo, hi, c, s0, nm in zip(reasons, estimates, lower, upper, coords, start_values, names))
+    flags = np.array([bool(w) for w in reasons])
 
     if counter["refused"]:
         all_notes.append(
@@ -487,6 +493,22 @@ def fit_model(
         held=dict(held or {}),
         notes=tuple(all_notes),
     )
+
+
+AT_BOUND = "at its"  #: how the reason of an estimate at a bound begins
+BOUND_TOLERANCE = 1e-6  #: an estimate within this much of a bound, in the coordinate's unit, is at it
+
+
+def _bound_reason(estimate, lo, hi, coord, start, unit) -> str:
+    """(e) of the module docstring: "at its lower bound ..." if the estimate stopped at a bound, else ""."""
+    scale = coord.scale if not coord.log else abs(start)
+    tolerance = BOUND_TOLERANCE * (scale or 1.0)
+    unit = f" {unit}" if unit else ""
+    for side, bound in (("lower", lo), ("upper", hi)):
+        if math.isfinite(bound) and abs(estimate - bound) <= tolerance:
+            return (f"{AT_BOUND} {side} bound {bound:g}{unit}: the fit stopped there and the data would move it "
+                    "beyond (its SE assumes a free parameter: move the bound or hold it)")
+    return ""
 
 
 def _start_and_bounds(params, names, start, bounds, group):

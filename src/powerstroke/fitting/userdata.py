@@ -192,6 +192,7 @@ def _check_steps(data: LengthStepData) -> None:
                 hint = "" if "%" in header else " (a percentage needs the unit [%])"
                 raise InputError(f"{data.point(i)}, column {header!r}: {value:g} times the isometric tension; "
                                  f"allowed 0-{MAX_TENSION_RATIO:g}{hint}")
+    _check_duplicates(data.point, zip(data.amplitude.tolist(), data.duration.tolist(), data.T1.tolist(), data.T2.tolist()))
 
 
 def from_arrays(kind: str, x, y, y_mode: str, source: str = "in-memory data", comments=()) -> UserData:
@@ -215,6 +216,8 @@ def from_arrays(kind: str, x, y, y_mode: str, source: str = "in-memory data", co
     name = "pCa" if x_key == "pca" else x_key
     data = UserData(kind, x, y, name, _X_COLUMNS[x_key][0], y_key, y_mode, source, tuple(comments))
     _check_magnitudes(data, f"{y_key} [{y_mode}]", 1.0)
+    _check_signs(data, f"{y_key} [{y_mode}]", 1.0)
+    _check_duplicates(data.point, zip(x.tolist(), y.tolist()))
     return data
 
 
@@ -302,7 +305,45 @@ def read_user_csv(path: str | Path, kind: str | None = None) -> UserData | Lengt
         y_name=keys[yi], y_mode=y_mode, source=where, comments=tuple(comments), lines=tuple(lines),
     )
     _check_magnitudes(data, header[yi], y_factor)
+    _check_signs(data, header[yi], y_factor)
+    _check_duplicates(data.point, zip(data.x.tolist(), data.y.tolist()))
     return data
+
+
+NEGATIVE_TENSION = 0.05  #: a tension below -this (T0, relative, or this x T0 absolute) is no baseline noise
+
+
+def _check_duplicates(point, rows) -> None:
+    """Refuse a row given twice (every value equal): it is one measurement counted twice, and the fit's
+    standard errors would shrink by 1/sqrt(2) for nothing. Replicates that differ in any value are kept."""
+    seen: dict = {}
+    for i, row in enumerate(rows):
+        key = tuple("nan" if isinstance(v, float) and math.isnan(v) else v for v in row)
+        if key in seen:
+            first = point(seen[key])
+            where = point(i)
+            where = where.rpartition(", ")[2] if where.startswith(first.rpartition(", ")[0] + ", ") else where
+            raise InputError(f"{first} and {where}: the same row twice; a repeated row is one measurement counted "
+                             "twice (the standard errors would shrink by 1/sqrt(2)): remove the copy (replicate "
+                             "measurements differ in their values and are kept)")
+        seen[key] = i
+
+
+def _check_signs(data: UserData, column: str, factor: float) -> None:
+    """A fibre pulls: a tension below -NEGATIVE_TENSION (of T0, or of the curve's maximum) contradicts every tension
+    group (a release beyond the zero-tension speed leaves the fibre slack, at 0); and a curve needs a positive one."""
+    if data.y_name != "tension":
+        return
+    from ..parameters import THESIS
+
+    floor = -NEGATIVE_TENSION * (THESIS.T0 if data.y_mode == "absolute" else 1.0)
+    unit = column.partition("[")[2].rstrip("]").strip()
+    for i in np.flatnonzero(data.y < floor)[:1]:
+        raise InputError(f"{data.point(i)}, column {column!r}: {data.y[i] / factor:g} [{unit}] is a negative "
+                         f"tension; a fibre's tension is not below 0 (down to -{NEGATIVE_TENSION:g} of "
+                         f"{'T0' if data.y_mode != 'relative' else 'the maximum'} is taken as baseline noise)")
+    if not np.any(data.y > 0):
+        raise InputError(f"{data.source}, column {column!r}: no positive tension; a {data.kind} curve needs one")
 
 
 def _check_magnitudes(data: UserData, column: str, factor: float) -> None:

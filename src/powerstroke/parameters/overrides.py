@@ -73,10 +73,10 @@ def add_parameter_options(parser) -> None:
                         help='override one parameter, with its unit, e.g. --set "V_m=2.1 um/s"')
 
 
-def add_model_option(parser) -> None:
+def add_model_option(parser, default: str = "thesis") -> None:
     """Add ``--model NAME`` (``powerstroke models`` lists them) to an argparse parser."""
     parser.add_argument("--model", default=None, metavar="NAME",
-                        help="the model to run (default: thesis; 'powerstroke models' lists them)")
+                        help=f"the model to run (default: {default}; 'powerstroke models' lists them)")
 
 
 def parameters_from_args(args, base: ParameterSet | None = None) -> ParameterSet:

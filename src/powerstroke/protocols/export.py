@@ -15,7 +15,10 @@ from .schema import MAX_STIMULI, REQUIRED, STEP_KINDS, LengthTrace, Protocol, Se
 
 #: a number followed by a unit; "nan ms" and "inf ms" do not match
 QUANTITY_PATTERN = r"^\s*[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?\s*[^\s\d.+-].*$"
+_MODEL = {"type": "string", "description": "the model run uses unless --model is given ('powerstroke models' "
+                                          "lists them)"}
 _TEXT = {"name": {"type": "string", "description": "a name for the protocol"},
+         "model": _MODEL,
          "file": {"type": "string", "description": "a CSV with columns 'time [ms]' and 'length [nm]', "
                                                    "relative to the protocol file"},
          "times": {"type": "array", "maxItems": MAX_STIMULI,
@@ -62,13 +65,20 @@ def _property(spec: Spec) -> dict:
 
 def _object(cls, kind: str | None = None) -> dict:
     properties = {key: _property(spec) for key, (_, spec) in file_keys(cls).items()}
-    properties.update({key: _TEXT[key] for key in _TEXT_KEYS.get(cls, ())})
+    properties.update({key: _TEXT[key] if key != "model" else _model() for key in _TEXT_KEYS.get(cls, ())})
     required = [key for key, (_, spec) in file_keys(cls).items() if spec.default is REQUIRED]
     if kind is not None:
         properties = {"kind": {"const": kind}, **properties}
         required = ["kind", *required] + (["file"] if cls is LengthTrace else [])
     return {"type": "object", "description": " ".join((cls.__doc__ or "").split("\n\n")[0].split()),
             "properties": properties, "required": required, "additionalProperties": False}
+
+
+def _model() -> dict:
+    """The model key (at the top level or in [protocol]): one of the registry's names."""
+    from ..models import registry
+
+    return {**_MODEL, "enum": list(registry())}
 
 
 def json_schema() -> dict:
@@ -79,6 +89,7 @@ def json_schema() -> dict:
         "description": "conditions in 'protocol', then the steps run in order",
         "type": "object",
         "properties": {
+            "model": _model(),
             "protocol": {**_object(Protocol), "description": "the conditions of the whole run"},
             "activation": {**_object(Activation), "description": "stimuli driving a time-varying activation "
                            "(models with time-varying activation only; the protocol's pCa is then the resting calcium)"},

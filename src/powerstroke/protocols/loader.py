@@ -44,7 +44,7 @@ def file_keys(cls) -> dict[str, tuple[str, Spec]]:
 
 
 #: keys that are not quantities
-_TEXT_KEYS = {Protocol: {"name"}, LengthTrace: {"file"}, Activation: {"times", "pca_steps"}}
+_TEXT_KEYS = {Protocol: {"name", "model"}, LengthTrace: {"file"}, Activation: {"times", "pca_steps"}}
 _TOP_LEVEL = {"activation", "series"}  #: a rule of the whole protocol on a table of its own is reported under that table
 #: a stimulus time in the [activation] table's ``times`` list
 STIMULUS_TIME = Spec("ms", "time of a stimulus from the protocol's start", "50 ms", bounds=(0.0, 1e7))
@@ -146,11 +146,12 @@ def protocol_from_dict(data: dict, origin: str = "<protocol>", base_dir: Path | 
     check_limits(data, origin)  # a dict from a caller: nested no deeper than a file may be
     if not isinstance(data, dict):
         r.fail("protocol", "a protocol is a table with [protocol] and [[step]] tables")
-    r.no_unknown(data, {"protocol", "step", "activation", "series"}, "")
+    r.no_unknown(data, {"protocol", "step", "activation", "series", "model"}, "")
     head = data.get("protocol", {})
     if not isinstance(head, dict):
         r.fail("protocol", "must be a table")
     r.no_unknown(head, allowed_keys(Protocol), "protocol")
+    model = _model_key(r, data, head)
     steps_data = data.get("step")
     if not isinstance(steps_data, list) or not steps_data:
         r.fail("step", "at least one [[step]] table is required")
@@ -165,7 +166,20 @@ def protocol_from_dict(data: dict, origin: str = "<protocol>", base_dir: Path | 
     activation = _activation(r, data["activation"]) if "activation" in data else None
     series = _series(r, data["series"]) if "series" in data else None
     return r.build(Protocol, "protocol", dict(values, steps=steps, name=name, source=origin, activation=activation,
-                                              series=series), key_of)
+                                              series=series, model=model), key_of)
+
+
+def _model_key(r: _Reader, data: dict, head: dict) -> str:
+    """The model the file names: ``model = "thesis_twitch"`` at its top level or in its [protocol] head ("": none)."""
+    from ..models import registry
+
+    if "model" in data and "model" in head:
+        r.fail("model", "given twice (at the top level and in [protocol]); give it once")
+    key, name = ("model", data["model"]) if "model" in data else ("protocol.model", head.get("model", ""))
+    models = registry()
+    if not isinstance(name, str) or (name and name not in models):
+        r.fail(key, f"unknown model {name!r}; allowed: {', '.join(models)} ('powerstroke models' lists them)")
+    return name
 
 
 def _top_table(r: _Reader, table, cls, where: str, example: str) -> tuple[dict, dict]:

@@ -395,6 +395,8 @@ class Protocol(_Declared):
     tension_floor: float = quantity("", "tension below which the fibre goes slack [T0]", "0.01",
                                     bounds=(0.0, 0.5), default=0.01)
     source: str = field(default="", compare=False)
+    #: the model the file names (its ``model`` key: run uses it unless --model is given; "" for none)
+    model: str = field(default="", compare=False)
     #: stimuli driving a time-varying activation (None: constant calcium at ``pca``, the thesis's case)
     activation: Activation | None = None
     #: half-sarcomeres in series (None: one uniform half-sarcomere, the thesis's case)

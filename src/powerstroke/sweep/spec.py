@@ -242,7 +242,13 @@ def _axis(r: _Reader, table: dict, where: str, params, model, sampling: str) -> 
         raw = table["values"]
         if not isinstance(raw, list) or not raw:
             r.fail(f"{where}.values", "expected a non-empty list of quantities")
-        return Axis(name, kind, unit, values=tuple(value(f"values[{i + 1}]", v) for i, v in enumerate(raw)))
+        values = tuple(value(f"values[{i + 1}]", v) for i, v in enumerate(raw))
+        for j, v in enumerate(values):  # "5 mM" and "5000 uM": one point computed twice
+            for i in range(j):
+                if abs(v - values[i]) <= 1e-12 * max(abs(v), abs(values[i])):
+                    r.fail(f"{where}.values[{j + 1}]", f"{raw[j]!r} is the point of values[{i + 1}] ({raw[i]!r}), "
+                           f"{v:g} {unit}".rstrip() + "; each value once (a sweep computes every point once)")
+        return Axis(name, kind, unit, values=values)
     for key in ("min", "max"):
         if key not in table:
             r.fail(f"{where}.{key}", "required (or a list of values, for a grid)")
