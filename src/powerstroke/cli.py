@@ -282,11 +282,19 @@ def _run_protocol(args) -> int:
 
     from .simulation.budget import estimate_run, refuse_too_large
 
+    from .models import get_model
     from .output import refuse_overwriting_a_run
+    from .protocols.myosim import FORMAT as MYOSIM, TIME_VARYING
 
     protocol = load_protocol(args.protocol)  # validated before anything is written
     if args.model is None and protocol.model:  # the file's model; --model overrides it
         args.model = protocol.model
+    elif protocol.name.startswith(MYOSIM) and protocol.activation is not None and not get_model(args.model).stimulated:
+        # a MATMyoSim/FiberSim table whose pCa changes, for a model of constant calcium: from its calcium step
+        protocol = load_protocol(args.protocol, constant_calcium=True)
+        print(f"note: {args.protocol}: the {get_model(args.model).name} model has constant calcium: "
+              f"{protocol.name.partition(', rows ')[2] or 'run at one pCa'} ({TIME_VARYING} runs every row)",
+              file=sys.stderr)
     p = parameters_from_args(args)
     if args.out.exists() and not args.out.is_dir():
         raise InputError(f"--out {args.out} exists and is not a directory")

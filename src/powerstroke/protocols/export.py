@@ -11,7 +11,7 @@ from __future__ import annotations
 
 
 from .loader import _TEXT_KEYS, file_keys
-from .schema import MAX_STIMULI, REQUIRED, STEP_KINDS, LengthTrace, Protocol, Series, Spec, Activation
+from .schema import MAX_PCA_STEPS, MAX_STIMULI, REQUIRED, STEP_KINDS, LengthTrace, Protocol, Series, Spec, Activation
 
 #: a number followed by a unit; "nan ms" and "inf ms" do not match
 QUANTITY_PATTERN = r"^\s*[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?\s*[^\s\d.+-].*$"
@@ -24,7 +24,7 @@ _TEXT = {"name": {"type": "string", "description": "a name for the protocol"},
          "times": {"type": "array", "maxItems": MAX_STIMULI,
                    "items": {"type": "string", "pattern": QUANTITY_PATTERN, "x-unit": "ms"},
                    "description": "stimulus times from the protocol's start, increasing (or give a frequency)"},
-         "pca_steps": {"type": "array", "maxItems": MAX_STIMULI,
+         "pca_steps": {"type": "array", "maxItems": MAX_PCA_STEPS,
                        "items": {"type": "array", "minItems": 2, "maxItems": 2,
                                  "prefixItems": [{"type": "string", "pattern": QUANTITY_PATTERN, "x-unit": "ms"},
                                                  {"type": "number", "minimum": 0, "maximum": 14}]},

@@ -121,16 +121,17 @@ def _read_text(path: Path) -> str:
     return path.read_text(encoding="utf-8-sig")
 
 
-def load_protocol(path: str | Path) -> Protocol:
+def load_protocol(path: str | Path, constant_calcium: bool = False) -> Protocol:
     """Read and validate a protocol file: TOML, JSON if the name ends in .json, or a MATMyoSim/FiberSim
-    table (myosim.py) if its first line is such a header."""
+    table (myosim.py) if its first line is such a header (``constant_calcium``: converted for a model of
+    constant calcium, see myosim.py)."""
     path = Path(path)
     origin = str(path)
     is_json = path.suffix.lower() == ".json"
     try:
         text = _read_text(path)
         if not is_json and (looks_like_myosim(text) or (path.suffix.lower() == ".txt" and not text.strip())):
-            return protocol_from_myosim(text, origin)  # a per-time-step table, recognised by its header
+            return protocol_from_myosim(text, origin, constant_calcium)  # a per-time-step table, by its header
         data = read_json(text, origin) if is_json else read_toml(text, origin)
     except FileNotFoundError:
         raise InputError(f"{origin}: no such protocol file") from None

@@ -6,10 +6,19 @@ duration, s), ``pCa``, ``dhsl`` (the length change imposed in the step, nm per h
 and ``Mode`` (FiberSim writes ``mode``): -2 length control, -1 length control that may fall
 slack, x >= 0 force control at x N m^-2.
 
-Runs of rows with the same control become powerstroke steps: the rows before the calcium step
-(at rest, pCa >= RELAXING_PCA) are skipped, the first activated run is an ``activate`` step, then
-each run of equal speed is a ``hold`` or a ``ramp`` (so the commanded length at every row's end is
-the sum of the file's dhsl) and each run of equal force a massless ``load_clamp`` step.
+Runs of rows with the same control become powerstroke steps: each run of equal speed is a ``hold``
+or a ``ramp`` (so the commanded length at every row's end is the sum of the file's dhsl) and each
+run of equal force a massless ``load_clamp`` step.
+
+The calcium: a file at one pCa is run at it, from an ``activate`` step, by any model. A file whose
+pCa changes (rest rows at pCa 9, then a calcium step; or a calcium transient, a new pCa every row)
+is run whole, every row kept, by the model that follows a changing calcium, ``TIME_VARYING``
+(thesis_twitch), which the protocol names: its pCa is the first row's, and each change of pCa is a
+step of the free calcium (``[activation] pca_steps``) at that row's start. For a model of constant
+calcium (``constant_calcium=True``: ``run --model thesis``) a file that starts at rest (pCa >=
+RELAXING_PCA) and steps once to its activating pCa is run from the calcium step (the rest rows
+skipped, as the thesis's model has no rest to hold but zero tension; the protocol's name says so);
+any other change of pCa is refused in one line naming the line and the model that runs it.
 Anything powerstroke cannot run is refused in one line that names the row and column.
 """
 
@@ -21,7 +30,7 @@ import re
 from ..errors import InputError
 from ..parameters.thesis import T0_STRESS_N_M2  # a force-control Mode is read as a load in T0
 from .limits import speed_problem
-from .schema import Activate, Hold, LoadClamp, Protocol, Ramp, SchemaError
+from .schema import MAX_PCA_STEPS, Activate, Activation, Hold, LoadClamp, Protocol, Ramp, SchemaError
 
 FORMAT = "MATMyoSim/FiberSim protocol"
 COLUMNS = ("dt", "pCa", "dhsl", "Mode")  #: as MATMyoSim's documentation names them; matched ignoring case
@@ -29,6 +38,7 @@ LENGTH_CONTROL, MAY_GO_SLACK = -2.0, -1.0  #: the two length-control Modes (forc
 MODES = "-2 (length control), -1 (length control that may fall slack) or x >= 0 (force control, x in N m^-2)"
 #: rows at this pCa or above are at rest; Eq. 4.12 with the thesis's A21 = 4, A22 = 6.29 gives N2 = 1.4e-7 at pCa 8
 RELAXING_PCA = 8.0
+TIME_VARYING = "thesis_twitch"  #: the model that runs a file whose pCa changes (its calcium follows pca_steps)
 _WORD = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 
 
@@ -134,14 +144,17 @@ class Rows:
 
     def _pca_change(self, i: int):
         self.fail(f"line {self.line[i]}, column pCa",
-                  f"pCa changes from {self.pca[i - 1]:g} to {self.pca[i]:g}; powerstroke runs constant [Ca2+] (one pca "
-                  f"per protocol): a file may only start at rest (pCa >= {RELAXING_PCA:g}) and step once to its "
-                  "activating pCa")
+                  f"pCa changes from {self.pca[i - 1]:g} to {self.pca[i]:g}; a model of constant calcium runs one pCa "
+                  f"(a file may start at rest, pCa >= {RELAXING_PCA:g}, and step once to its activating pCa): run it "
+                  f"with --model {TIME_VARYING}, whose calcium follows the file's pCa")
 
 
-def protocol_from_myosim(text: str, origin: str = "<myosim>") -> Protocol:
-    """The powerstroke protocol of a MATMyoSim/FiberSim protocol table (module docstring)."""
+def protocol_from_myosim(text: str, origin: str = "<myosim>", constant_calcium: bool = False) -> Protocol:
+    """The powerstroke protocol of a MATMyoSim/FiberSim protocol table (module docstring): the whole file, for
+    TIME_VARYING, if its pCa changes, unless ``constant_calcium``."""
     rows = Rows(text, origin)
+    if not constant_calcium and any(x != rows.pca[0] for x in rows.pca):
+        return _time_varying(rows)
     start = rows.first_active()
     runs = []  # [first row, last row, control]
     for i in range(start, len(rows.dt)):
@@ -174,3 +187,34 @@ def _step(rows: Rows, first: int, last: int, control: tuple[str, float], activat
     except SchemaError as err:
         where = f"line {rows.line[first]}" + (f"-{rows.line[last]}" if last > first else "")
         rows.fail(where, err.problem)
+
+
+def _time_varying(rows: Rows) -> Protocol:
+    """Every row kept, for TIME_VARYING: the first row's pCa is the protocol's, each change a pCa step."""
+    times, steps, t = [0.0], [], 0.0
+    for dt in rows.dt:  # the time at each row's start
+        t += dt
+        times.append(t)
+    changes = [(times[i], rows.pca[i], i) for i in range(1, len(rows.pca)) if rows.pca[i] != rows.pca[i - 1]]
+    if len(changes) > MAX_PCA_STEPS:
+        rows.fail(f"line {rows.line[changes[MAX_PCA_STEPS][2]]}, column pCa",
+                  f"the file changes pCa {len(changes)} times; at most {MAX_PCA_STEPS} pCa steps in one protocol")
+    runs = []  # [first row, last row, control]
+    for i in range(len(rows.dt)):
+        control = rows.control(i)
+        if runs and runs[-1][2] == control:
+            runs[-1][1] = i
+        else:
+            runs.append([i, i, control])
+    steps = [_step(rows, *run) for run in runs]
+    name = (f"{FORMAT}, {len(rows.dt)} rows, every row kept: pCa {rows.pca[0]:g}, then {len(changes)} change(s) of "
+            f"pCa ({TIME_VARYING})")
+    try:
+        activation = Activation(pca_steps=tuple((t, pca) for t, pca, _ in changes))
+    except SchemaError as err:
+        rows.fail("column pCa", err.problem)
+    try:
+        return Protocol(tuple(steps), name=name, pca=rows.pca[0], source=rows.origin, activation=activation,
+                        model=TIME_VARYING)
+    except SchemaError as err:
+        rows.fail(f"line {rows.line[0]}, column pCa", err.problem)

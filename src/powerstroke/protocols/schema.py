@@ -347,10 +347,15 @@ class Series(_Declared):
 PCA_BOUNDS = (0.0, 14.0)
 
 
+#: pCa steps in one protocol: each is an event of the compiled model, its times held in an array (a MATMyoSim
+#: calcium transient changes pCa at every 1 ms row: 20 s of them)
+MAX_PCA_STEPS = 20_000
+
+
 def pca_steps_problem(steps) -> str | None:
     """None for allowed pCa steps ((time [ms], pCa) pairs), else what is wrong."""
-    if len(steps) > MAX_STIMULI:
-        return f"{len(steps)} pCa steps; at most {MAX_STIMULI} in one protocol"
+    if len(steps) > MAX_PCA_STEPS:
+        return f"{len(steps)} pCa steps; at most {MAX_PCA_STEPS} in one protocol"
     for i, step in enumerate(steps):
         if len(step) != 2 or not all(isinstance(x, Real) and not isinstance(x, bool) and math.isfinite(x)
                                      for x in step):
