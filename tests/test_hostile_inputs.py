@@ -26,7 +26,7 @@ def _listing(root: Path) -> list[str]:
 def _refused(argv, capsys, *fragments, code=2):
     assert main(argv) == code
     captured = capsys.readouterr()
-    err = captured.err.lstrip("\n")  # Ctrl-C ends the line a progress display may have left open
+    err = captured.err
     assert err.count("\n") == 1 and err.startswith("powerstroke: ") and "Traceback" not in err, err
     for fragment in fragments:
         assert fragment in err, (fragment, err)
@@ -84,6 +84,22 @@ def test_ctrl_c_ends_a_command_in_one_line_with_130_and_leaves_nothing(tmp_path,
     monkeypatch.setattr(figures, "plot_force_velocity", interrupted)
     monkeypatch.chdir(tmp_path)
     err = _refused(["steady", "--velocity", "0", "-1", "--out", "d"], capsys, "interrupted", code=130)
+    assert err == "powerstroke: interrupted; no file was left half-written\n"
+    assert _listing(tmp_path) == []
+
+
+def test_ctrl_c_during_reproduce_leaves_no_file(tmp_path, monkeypatch, capsys):
+    """Interrupted at its last file (report.html), after every figure was staged: nothing is moved into place."""
+    import importlib
+
+    reproduce = importlib.import_module("powerstroke.report.reproduce")  # the package exports a function of that name
+
+    def interrupted(*args, **kwargs):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(reproduce, "write_report", interrupted)
+    monkeypatch.chdir(tmp_path)
+    err = _refused(["reproduce", "--out", "r", "--figure", "4.2"], capsys, "interrupted", code=130)
     assert err == "powerstroke: interrupted; no file was left half-written\n"
     assert _listing(tmp_path) == []
 

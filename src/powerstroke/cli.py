@@ -409,7 +409,8 @@ def main(argv: list[str] | None = None) -> int:
         print(f"powerstroke: error: {err.strerror or err}{where}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:  # Ctrl-C: every command writes through output.Outputs, which removed its files
-        print("\npowerstroke: interrupted; no file was left half-written", file=sys.stderr)
+        start = "\n" if sys.stderr.isatty() else ""  # ends a progress line a terminal may show
+        print(f"{start}powerstroke: interrupted; no file was left half-written", file=sys.stderr)
         return 130
     except RecursionError:  # an input nested deeper than a reader's own limit: never a traceback
         print("powerstroke: error: the input is nested too deeply", file=sys.stderr)

@@ -312,6 +312,9 @@ def _protocol(r: _Reader, data: dict, folder: Path, model):
         base, origin = folder, f"{r.origin}: experiment"
     try:
         built = protocol_from_dict(protocol, origin, base)
+        if built.model and built.model != model.name:  # the file's model key against the spec's
+            raise InputError(f"{origin}: model: the protocol names the {built.model} model, the sweep runs "
+                             f"{model.name} (sweep.model, default thesis); name the same model in both, or one")
         model.check_conditions(built)
     except PowerstrokeError as err:
         raise InputError(f"{origin}: {err}" if not str(err).startswith(origin) else str(err)) from None
