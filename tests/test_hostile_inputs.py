@@ -191,3 +191,35 @@ def test_every_example_runs_with_the_readmes_command(path, tmp_path, capsys):
     wanted = {"twitch": "thesis_twitch", "stimulus_train": "thesis_twitch", "pca_steps": "thesis_twitch",
               "series_descending_limb": "thesis_series"}.get(path.stem, "thesis")
     assert summary["model"] == wanted
+
+
+SIX_STEPS = ("amplitude [nm], duration [ms], T1 [T0], T2 [T0]\n-4, 0.2, 0.27, 0.79\n-2, 0.2, 0.66, 0.95\n"
+             "-1, 0.2, 0.86, 0.98\n1, 0.2, 1.3, 1.02\n2, 0.2, 1.6, 1.03\n3, 0.2, 1.9, 1.03\n")
+
+
+def test_fit_flags_an_estimate_at_its_bound(tmp_path, capsys):
+    """Six plausible T1/T2 points whose stretches rise more steeply than A94 >= 0 allows: A94 ends at its lower
+    bound 0 (before issue 23: deviation -100 %, an SE far beyond the estimate, and an empty flag column)."""
+    (tmp_path / "six.csv").write_text(SIX_STEPS)
+    assert main(["fit", "length-steps", "--data", str(tmp_path / "six.csv")]) == 0
+    out = capsys.readouterr().out
+    row = next(line for line in out.splitlines() if line.startswith("A94 "))
+    assert abs(float(row.split()[2])) < 1e-6 and row.rstrip().endswith("at bound"), row
+    assert "  A94: at its lower bound 0 ms^2: the fit stopped there" in out
+    assert "warning: not identifiable from these data, or at a bound: A94" in out
+
+
+def test_fit_model_flags_either_bound_and_only_at_it():
+    import numpy as np
+
+    from powerstroke import THESIS
+    from powerstroke.fitting import fit_model
+
+    x = np.linspace(0.0, 1.0, 8)
+    # the data want A21 = 22, beyond its upper bound 20: it stops there; A22 (bounds 3-10) ends at 6, free
+    result = fit_model(lambda p: p.A21 * x + p.A22, 22.0 * x + 5.0, THESIS, ("A21", "A22"), x=x)
+    assert result.estimate("A21") == pytest.approx(20.0, rel=1e-9) and 5 < result.estimate("A22") < 7
+    assert result.flagged("A21") and not result.flagged("A22"), result.identifiability
+    assert result.identifiability[0].startswith("at its upper bound 20:")
+    inside = fit_model(lambda p: p.A21 * x + p.A22, 12.0 * x + 6.0, THESIS, ("A21", "A22"), x=x)
+    assert inside.estimate("A21") == pytest.approx(12.0) and not inside.not_identifiable.any()
