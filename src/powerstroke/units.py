@@ -62,6 +62,8 @@ def to_internal(text: str | float | int, unit: str, name: str) -> float:
         what = {"date": "a date", "datetime": "a date and time", "time": "a time of day", "list": "a list",
                 "dict": "a table"}.get(what, what)
         raise ParameterError(f"{name}: expected {_form(unit)}, got {what} ({text})"[:300])
+    if len(text) > MAX_QUANTITY_CHARS:  # no quantity is longer; and the patterns below stay linear in it
+        raise ParameterError(f"{name}: a text of {len(text)} characters is not a quantity; expected {_form(unit)}")
     match = _QUANTITY.fullmatch(text)
     if match is None:
         if not _STARTS_WITH_NUMBER.match(text) and _is_unit(text):
@@ -133,7 +135,8 @@ _QUANTITY = re.compile(r"\s*(?P<number>[+-]?(?:(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-
 _RECIPROCAL = re.compile(r"^1\s*/")  #: "1/mM"
 _EXPONENT = re.compile(r"(\^|\*\*)\s*[+-]?\d+(\.\d+)?")  #: "cm^-2", "ms**2"
 #: what is left of a unit: names, products, quotients, parentheses; no number, no sum, no difference
-_UNIT_ONLY = re.compile(r"[^\W\d]*(?:[^\W\d]|[\s*/·()%°µΩ])*")
+_UNIT_ONLY = re.compile(r"(?:[^\W\d]|[\s*/·()%°µΩ])*")
+MAX_QUANTITY_CHARS = 200
 _ANGLES = {"radian", "degree", "milliradian", "microradian", "arcminute", "arcsecond"}
 
 
