@@ -227,6 +227,7 @@ def test_powerstroke_run_recognises_a_fibersim_table_by_its_header(tmp_path, cap
     from powerstroke.cli import main
 
     assert main(["run", str(FIBERSIM), "--model", "thesis", "--out", str(tmp_path)]) == 0
+    assert "the thesis model has constant calcium: rows 1-20 at rest" in capsys.readouterr().err
     summary = json.loads((tmp_path / "summary.json").read_text())
     assert summary["protocol"].startswith("MATMyoSim/FiberSim protocol, 570 rows, rows 1-20 at rest")
     assert [s["kind"] for s in summary["steps"]] == ["activate", "load_clamp", "hold"]

@@ -292,9 +292,9 @@ def _run_protocol(args) -> int:
     elif protocol.name.startswith(MYOSIM) and protocol.activation is not None and not get_model(args.model).stimulated:
         # a MATMyoSim/FiberSim table whose pCa changes, for a model of constant calcium: from its calcium step
         protocol = load_protocol(args.protocol, constant_calcium=True)
+        skipped = protocol.name.partition(", rows ")[2]
         print(f"note: {args.protocol}: the {get_model(args.model).name} model has constant calcium: "
-              f"{protocol.name.partition(', rows ')[2] or 'run at one pCa'} ({TIME_VARYING} runs every row)",
-              file=sys.stderr)
+              f"{'rows ' + skipped if skipped else 'run at one pCa'} ({TIME_VARYING} runs every row)", file=sys.stderr)
     p = parameters_from_args(args)
     if args.out.exists() and not args.out.is_dir():
         raise InputError(f"--out {args.out} exists and is not a directory")
