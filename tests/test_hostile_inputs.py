@@ -163,6 +163,10 @@ def test_a_protocol_names_its_model_and_model_overrides_it(tmp_path, monkeypatch
     from powerstroke.protocols import load_protocol
 
     assert load_protocol(EXAMPLES / "twitch.toml").model == "thesis_twitch"
+    from powerstroke.simulation import simulate
+
+    protocol = load_protocol(EXAMPLES / "twitch.toml")
+    assert simulate(protocol, sample_ms=5.0).model.name == "thesis_twitch"  # the library's default too
     (tmp_path / "p.toml").write_text('model = "hill"\n[[step]]\nkind = "activate"\nduration = "20 ms"\n')
     assert load_protocol(tmp_path / "p.toml").model == "hill"
     monkeypatch.chdir(tmp_path)

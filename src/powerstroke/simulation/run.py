@@ -99,8 +99,9 @@ class SimulationResult(ReadOnlyArrays):
 def simulate(protocol: Protocol, params: ParameterSet | None = None, rtol: float = RTOL, atol: float = ATOL,
              progress=None, engine: str = "compiled", sample_ms: float | None = None,
              model=None) -> SimulationResult:
-    """Integrate ``protocol`` step by step with ``model`` (a registry name or a Model; default the thesis's)
-    and ``params`` (default the model's published set); returns states, outputs and solver statistics.
+    """Integrate ``protocol`` step by step with ``model`` (a registry name or a Model; default the model the
+    protocol names, ``protocol.model``, else the thesis's) and ``params`` (default the model's published set);
+    returns states, outputs and solver statistics.
 
     ``engine``: "compiled" integrates every segment with the compiled engine (solvers/engine.py:
     Dormand-Prince, switching to Rodas5P where the segment is stiff); "lsoda" uses scipy's LSODA on the
@@ -116,7 +117,7 @@ def simulate(protocol: Protocol, params: ParameterSet | None = None, rtol: float
     """
     if engine not in ("compiled", "lsoda"):
         raise ValueError(f"engine must be 'compiled' or 'lsoda', got {engine!r}")
-    m = get_model(model)
+    m = get_model(model if model is not None else (getattr(protocol, "model", "") or None))
     params = m.parameters if params is None else params
     check_sample_ms(sample_ms)
     m.check_conditions(protocol)
