@@ -237,7 +237,12 @@ def _least_squares(residual, start, lower, upper):
     from scipy.optimize import least_squares
 
     # scaled by the Jacobian: the slopes near their bound of 0 and the isometric slope (~17) differ by orders
-    return least_squares(residual, start, bounds=(lower, upper), x_scale="jac", xtol=1e-12, ftol=1e-12, gtol=1e-12).x
+    try:
+        return least_squares(residual, start, bounds=(lower, upper), x_scale="jac", xtol=1e-12, ftol=1e-12,
+                             gtol=1e-12).x
+    except ValueError as err:  # "Residuals are not finite in the initial point": curves fit_muscle did not catch
+        raise InputError(f"the parameters given (--params, --set) give steady curves that OpenSim's cannot be fitted "
+                         f"to ({err})") from None
 
 
 @lru_cache(maxsize=4)
@@ -249,6 +254,9 @@ def fit_muscle(muscle: str = MILLARD, params=THESIS) -> MuscleFit:
         raise ValueError(f"muscle must be one of {', '.join(MUSCLES)}, got {muscle!r}")
     c = steady_curves(params)
     lo, hi = SARCOMERE_LENGTHS_UM[0], SARCOMERE_LENGTHS_UM[-1]
+    if not np.all(np.isfinite(c.force_length)):
+        raise InputError("the parameters given (--params, --set) give a force-length curve that is not finite "
+                         f"somewhere in {lo:g}-{hi:g} um: nothing OpenSim's curves can be fitted to")
     if c.sarcomere_length.size < 10 or not np.all(np.isfinite(c.force_velocity)):
         why = (f"only {c.sarcomere_length.size} of {SARCOMERE_LENGTHS_UM.size} sarcomere lengths from {lo:g} to {hi:g} um "
                "have isometric tension (at least 10 are needed)" if c.sarcomere_length.size < 10 else
