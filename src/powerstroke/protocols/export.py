@@ -11,20 +11,24 @@ from __future__ import annotations
 
 
 from .loader import _TEXT_KEYS, file_keys
-from .schema import FLOOR_READINGS, MAX_STIMULI, REQUIRED, STEP_KINDS, LengthTrace, Protocol, Series, Spec, Activation
+from .schema import (FLOOR_READINGS, MAX_PCA_STEPS, MAX_STIMULI, REQUIRED, STEP_KINDS, LengthTrace, Protocol, Series,
+                     Spec, Activation)
 
 #: a number followed by a unit; "nan ms" and "inf ms" do not match
 QUANTITY_PATTERN = r"^\s*[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?\s*[^\s\d.+-].*$"
+_MODEL = {"type": "string", "description": "the model run uses unless --model is given ('powerstroke models' "
+                                          "lists them)"}
 _TEXT = {"name": {"type": "string", "description": "a name for the protocol"},
          "floor_reading": {"enum": list(FLOOR_READINGS), "default": "slack",
                            "description": "the reading of the tension floor under length control: "
                                           + "; ".join(f"{k!r}: {v}" for k, v in FLOOR_READINGS.items())},
+         "model": _MODEL,
          "file": {"type": "string", "description": "a CSV with columns 'time [ms]' and 'length [nm]', "
                                                    "relative to the protocol file"},
          "times": {"type": "array", "maxItems": MAX_STIMULI,
                    "items": {"type": "string", "pattern": QUANTITY_PATTERN, "x-unit": "ms"},
                    "description": "stimulus times from the protocol's start, increasing (or give a frequency)"},
-         "pca_steps": {"type": "array", "maxItems": MAX_STIMULI,
+         "pca_steps": {"type": "array", "maxItems": MAX_PCA_STEPS,
                        "items": {"type": "array", "minItems": 2, "maxItems": 2,
                                  "prefixItems": [{"type": "string", "pattern": QUANTITY_PATTERN, "x-unit": "ms"},
                                                  {"type": "number", "minimum": 0, "maximum": 14}]},
@@ -65,13 +69,20 @@ def _property(spec: Spec) -> dict:
 
 def _object(cls, kind: str | None = None) -> dict:
     properties = {key: _property(spec) for key, (_, spec) in file_keys(cls).items()}
-    properties.update({key: _TEXT[key] for key in _TEXT_KEYS.get(cls, ())})
+    properties.update({key: _TEXT[key] if key != "model" else _model() for key in _TEXT_KEYS.get(cls, ())})
     required = [key for key, (_, spec) in file_keys(cls).items() if spec.default is REQUIRED]
     if kind is not None:
         properties = {"kind": {"const": kind}, **properties}
         required = ["kind", *required] + (["file"] if cls is LengthTrace else [])
     return {"type": "object", "description": " ".join((cls.__doc__ or "").split("\n\n")[0].split()),
             "properties": properties, "required": required, "additionalProperties": False}
+
+
+def _model() -> dict:
+    """The model key (at the top level or in [protocol]): one of the registry's names."""
+    from ..models import registry
+
+    return {**_MODEL, "enum": list(registry())}
 
 
 def json_schema() -> dict:
@@ -82,6 +93,7 @@ def json_schema() -> dict:
         "description": "conditions in 'protocol', then the steps run in order",
         "type": "object",
         "properties": {
+            "model": _model(),
             "protocol": {**_object(Protocol), "description": "the conditions of the whole run"},
             "activation": {**_object(Activation), "description": "stimuli driving a time-varying activation "
                            "(models with time-varying activation only; the protocol's pCa is then the resting calcium)"},

@@ -21,17 +21,16 @@ file, the key and what is allowed; the fields and their limits are those declare
 from __future__ import annotations
 
 import csv
-import json
 import math
-import tomllib
 from numbers import Real
 from pathlib import Path
 
 from ..errors import InputError, ParameterError
+from ..textfiles import check_limits, read_json, read_toml
 from ..units import to_internal
 from .myosim import looks_like_myosim, protocol_from_myosim
-from .schema import (FLOOR_READINGS, HALF_SARCOMERE_NM, MUSCLE_LENGTH, REQUIRED, STEP_KINDS, LengthTrace, LoadClamp, Protocol,
-                     SchemaError, Series, Spec, Activation, field_problem, specs)
+from .schema import (FLOOR_READINGS, HALF_SARCOMERE_NM, MUSCLE_LENGTH, REQUIRED, STEP_KINDS, LengthTrace, LoadClamp,
+                     Protocol, SchemaError, Series, Spec, Activation, field_problem, specs)
 
 
 
@@ -45,7 +44,7 @@ def file_keys(cls) -> dict[str, tuple[str, Spec]]:
 
 
 #: keys that are not quantities
-_TEXT_KEYS = {Protocol: {"name", "floor_reading"}, LengthTrace: {"file"}, Activation: {"times", "pca_steps"}}
+_TEXT_KEYS = {Protocol: {"name", "floor_reading", "model"}, LengthTrace: {"file"}, Activation: {"times", "pca_steps"}}
 _TOP_LEVEL = {"activation", "series"}  #: a rule of the whole protocol on a table of its own is reported under that table
 #: a stimulus time in the [activation] table's ``times`` list
 STIMULUS_TIME = Spec("ms", "time of a stimulus from the protocol's start", "50 ms", bounds=(0.0, 1e7))
@@ -81,6 +80,8 @@ class _Reader:
     def convert(self, raw, spec: Spec, label: str) -> float:
         if isinstance(raw, bool) or not isinstance(raw, (str, Real)):
             self.fail(label, f"expected {spec.expected}; got {_kind(raw)}")
+        if isinstance(raw, int) and abs(raw) > 10**308:  # math.isfinite would raise OverflowError
+            self.fail(label, f"an integer of {len(str(abs(raw)))} digits is too large; expected {spec.expected}")
         if isinstance(raw, Real) and not math.isfinite(raw):
             self.fail(label, f"must be finite, got {raw}")
         try:
@@ -120,39 +121,38 @@ def _read_text(path: Path) -> str:
     return path.read_text(encoding="utf-8-sig")
 
 
-def load_protocol(path: str | Path) -> Protocol:
+def load_protocol(path: str | Path, constant_calcium: bool = False) -> Protocol:
     """Read and validate a protocol file: TOML, JSON if the name ends in .json, or a MATMyoSim/FiberSim
-    table (myosim.py) if its first line is such a header."""
+    table (myosim.py) if its first line is such a header (``constant_calcium``: converted for a model of
+    constant calcium, see myosim.py)."""
     path = Path(path)
     origin = str(path)
     is_json = path.suffix.lower() == ".json"
     try:
         text = _read_text(path)
         if not is_json and (looks_like_myosim(text) or (path.suffix.lower() == ".txt" and not text.strip())):
-            return protocol_from_myosim(text, origin)  # a per-time-step table, recognised by its header
-        data = json.loads(text) if is_json else tomllib.loads(text)
+            return protocol_from_myosim(text, origin, constant_calcium)  # a per-time-step table, by its header
+        data = read_json(text, origin) if is_json else read_toml(text, origin)
     except FileNotFoundError:
         raise InputError(f"{origin}: no such protocol file") from None
     except OSError as err:
         raise InputError(f"{origin}: cannot read the protocol file ({err.strerror})") from None
     except UnicodeDecodeError as err:
         raise InputError(f"{origin}: not valid {'JSON' if is_json else 'TOML'} ({err})") from None
-    except tomllib.TOMLDecodeError as err:
-        raise InputError(f"{origin}: not valid TOML ({err})") from None
-    except json.JSONDecodeError as err:
-        raise InputError(f"{origin}: not valid JSON ({err})") from None
     return protocol_from_dict(data, origin=origin, base_dir=path.parent)
 
 
 def protocol_from_dict(data: dict, origin: str = "<protocol>", base_dir: Path | None = None) -> Protocol:
     r = _Reader(origin)
+    check_limits(data, origin)  # a dict from a caller: nested no deeper than a file may be
     if not isinstance(data, dict):
         r.fail("protocol", "a protocol is a table with [protocol] and [[step]] tables")
-    r.no_unknown(data, {"protocol", "step", "activation", "series"}, "")
+    r.no_unknown(data, {"protocol", "step", "activation", "series", "model"}, "")
     head = data.get("protocol", {})
     if not isinstance(head, dict):
         r.fail("protocol", "must be a table")
     r.no_unknown(head, allowed_keys(Protocol), "protocol")
+    model = _model_key(r, data, head)
     steps_data = data.get("step")
     if not isinstance(steps_data, list) or not steps_data:
         r.fail("step", "at least one [[step]] table is required")
@@ -165,12 +165,27 @@ def protocol_from_dict(data: dict, origin: str = "<protocol>", base_dir: Path | 
         r.fail("protocol.name", "must be a string")
     floor_reading = head.get("floor_reading", "slack")
     if floor_reading not in FLOOR_READINGS:
-        r.fail("protocol.floor_reading", f"expected one of {', '.join(map(repr, FLOOR_READINGS))}, got {floor_reading!r}")
+        r.fail("protocol.floor_reading",
+               f"expected one of {', '.join(map(repr, FLOOR_READINGS))}, got {floor_reading!r}")
     key_of = {name: key for key, (name, _) in keys.items()}
     activation = _activation(r, data["activation"]) if "activation" in data else None
     series = _series(r, data["series"]) if "series" in data else None
-    return r.build(Protocol, "protocol", dict(values, steps=steps, name=name, floor_reading=floor_reading, source=origin, activation=activation,
-                                              series=series), key_of)
+    return r.build(Protocol, "protocol", dict(values, steps=steps, name=name, floor_reading=floor_reading,
+                                              source=origin, activation=activation, series=series, model=model),
+                   key_of)
+
+
+def _model_key(r: _Reader, data: dict, head: dict) -> str:
+    """The model the file names: ``model = "thesis_twitch"`` at its top level or in its [protocol] head ("": none)."""
+    from ..models import registry
+
+    if "model" in data and "model" in head:
+        r.fail("model", "given twice (at the top level and in [protocol]); give it once")
+    key, name = ("model", data["model"]) if "model" in data else ("protocol.model", head.get("model", ""))
+    models = registry()
+    if not isinstance(name, str) or (name and name not in models):
+        r.fail(key, f"unknown model {name!r}; allowed: {', '.join(models)} ('powerstroke models' lists them)")
+    return name
 
 
 def _top_table(r: _Reader, table, cls, where: str, example: str) -> tuple[dict, dict]:

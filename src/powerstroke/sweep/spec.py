@@ -32,11 +32,11 @@ from __future__ import annotations
 import hashlib
 import json
 import math
-import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 
 from ..errors import InputError, PowerstrokeError
+from ..textfiles import read_json, read_toml
 from ..units import to_internal
 
 SAMPLINGS = ("grid", "random", "latin", "sobol", "saltelli")
@@ -134,12 +134,12 @@ def load_sweep(path: str | Path) -> Sweep:
     r = _Reader(str(path))
     try:
         text = path.read_text(encoding="utf-8-sig")
-        data = tomllib.loads(text)
+        data = read_toml(text, str(path))
     except FileNotFoundError:
         raise InputError(f"{path}: no such sweep spec") from None
     except OSError as err:
         raise InputError(f"{path}: cannot read the sweep spec ({err.strerror})") from None
-    except (UnicodeDecodeError, tomllib.TOMLDecodeError) as err:
+    except UnicodeDecodeError as err:
         raise InputError(f"{path}: not valid TOML ({err})") from None
     r.no_unknown(data, {"sweep", "vary", "experiment", "protocol"}, "")
     head = r.table(data, "sweep")
@@ -242,7 +242,13 @@ def _axis(r: _Reader, table: dict, where: str, params, model, sampling: str) -> 
         raw = table["values"]
         if not isinstance(raw, list) or not raw:
             r.fail(f"{where}.values", "expected a non-empty list of quantities")
-        return Axis(name, kind, unit, values=tuple(value(f"values[{i + 1}]", v) for i, v in enumerate(raw)))
+        values = tuple(value(f"values[{i + 1}]", v) for i, v in enumerate(raw))
+        for j, v in enumerate(values):  # "5 mM" and "5000 uM": one point computed twice
+            for i in range(j):
+                if abs(v - values[i]) <= 1e-12 * max(abs(v), abs(values[i])):
+                    r.fail(f"{where}.values[{j + 1}]", f"{raw[j]!r} is the point of values[{i + 1}] ({raw[i]!r}), "
+                           f"{v:g} {unit}".rstrip() + "; each value once (a sweep computes every point once)")
+        return Axis(name, kind, unit, values=values)
     for key in ("min", "max"):
         if key not in table:
             r.fail(f"{where}.{key}", "required (or a list of values, for a grid)")
@@ -286,7 +292,9 @@ def _protocol(r: _Reader, data: dict, folder: Path, model):
         file = folder / r.text(table, "file", "protocol")
         try:
             text = file.read_text(encoding="utf-8-sig")
-            protocol = json.loads(text) if file.suffix.lower() == ".json" else tomllib.loads(text)
+            protocol = read_json(text, str(file)) if file.suffix.lower() == ".json" else read_toml(text, str(file))
+        except InputError as err:
+            r.fail("protocol.file", str(err))
         except (OSError, ValueError) as err:
             r.fail("protocol.file", f"cannot read {file} ({getattr(err, 'strerror', None) or err})")
         base, origin = file.parent, str(file)
@@ -304,6 +312,9 @@ def _protocol(r: _Reader, data: dict, folder: Path, model):
         base, origin = folder, f"{r.origin}: experiment"
     try:
         built = protocol_from_dict(protocol, origin, base)
+        if built.model and built.model != model.name:  # the file's model key against the spec's
+            raise InputError(f"{origin}: model: the protocol names the {built.model} model, the sweep runs "
+                             f"{model.name} (sweep.model, default thesis); name the same model in both, or one")
         model.check_conditions(built)
     except PowerstrokeError as err:
         raise InputError(f"{origin}: {err}" if not str(err).startswith(origin) else str(err)) from None
