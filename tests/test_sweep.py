@@ -4,11 +4,14 @@ One LocalCluster (2 worker processes) serves the module; the SIGKILL test runs t
 its own, as a user would."""
 
 import functools
+import json
 import os
+import socket
 import signal
 import subprocess
 import sys
 import time
+from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
@@ -64,7 +67,8 @@ def client():
     from distributed import Client, LocalCluster
 
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None,
-                      silence_logs=logging.ERROR) as cluster, Client(cluster) as c:
+                      silence_logs=logging.ERROR,
+                      scheduler_kwargs={"dashboard": False, "dashboard_address": "127.0.0.1:0"}) as cluster, Client(cluster) as c:
         yield c
 
 
@@ -217,9 +221,14 @@ def test_a_different_spec_on_the_same_store_is_refused(small_store, tmp_path):
     one_line_input_error(lambda: runner.run(other, tmp_path / "notes"), "not a sweep store")
 
 
-def test_rerun_of_a_complete_store_computes_nothing(small_store):
+def test_rerun_of_a_complete_store_computes_nothing_and_starts_no_cluster(small_store, monkeypatch):
     s, store, _ = small_store
-    assert runner.run(s, store) == {"points": 30, "chunks": 8, "resumed": 8, "computed": 0}  # no cluster started
+
+    def no_cluster(*args):
+        raise AssertionError("a cluster was started for a store with nothing to compute")
+
+    monkeypatch.setattr(runner, "_client", no_cluster)
+    assert runner.run(s, store) == {"points": 30, "chunks": 8, "resumed": 8, "computed": 0}
 
 
 def _kill_own_worker_once(marker, log, *args):
@@ -253,16 +262,143 @@ def test_a_worker_killed_mid_sweep_costs_its_chunk_only(client, small_store, tmp
     assert calls.count(killed) == 2 and set(calls) == set(range(0, 30, 4)) and len(calls) <= 8 + 2
 
 
+def test_the_only_worker_of_a_local_cluster_killed_is_restarted_and_its_chunk_run_again(small_store, tmp_path,
+                                                                                        recwarn, capfd):
+    """``--workers 1``: the nanny starts a new worker; the spec, a task and not scattered data, is computed
+    again there (scattered, its only copy died with the worker and every chunk was cancelled). Port 8787
+    held meanwhile: the cluster's HTTP server takes a free port and says nothing."""
+    import cloudpickle
+
+    s, reference, _ = small_store
+    cloudpickle.register_pickle_by_value(sys.modules[__name__])
+    marker, log = tmp_path / "killed", tmp_path / "calls"
+    task = functools.partial(_kill_own_worker_once, str(marker), str(log))
+    holder = socket.socket()
+    try:
+        holder.bind(("127.0.0.1", 8787))
+        holder.listen()
+    except OSError:  # held by something else already: in use either way
+        pass
+    try:
+        summary = runner.run(s, tmp_path / "store", workers=1, task=task)
+    finally:
+        holder.close()
+    assert marker.exists() and summary["computed"] == 8
+    exactly_once(tmp_path / "store", 30)
+    assert _same_by_point(tmp_path / "store", reference)
+    assert not [w for w in recwarn if "8787" in str(w.message)]
+    assert "8787" not in capfd.readouterr().err
+
+
+@contextmanager
+def dask_processes(tmp_path: Path, n_workers: int):
+    """A ``dask scheduler`` and ``n_workers`` ``dask worker`` processes, on 127.0.0.1 with random ports, without
+    nannies (a killed worker stays dead); (scheduler address, worker processes)."""
+    from distributed import Client
+
+    file = tmp_path / "scheduler.json"
+    dask = [sys.executable, "-m", "dask"]
+    logs = (tmp_path / "dask.log").open("w")
+    procs = [subprocess.Popen([*dask, "scheduler", "--host", "127.0.0.1", "--port", "0", "--no-dashboard",
+                               "--scheduler-file", str(file)], stdout=logs, stderr=logs)]
+    try:
+        deadline = time.monotonic() + 60
+        while not file.exists() or not file.read_text().strip():
+            assert time.monotonic() < deadline and procs[0].poll() is None, "the scheduler did not start"
+            time.sleep(0.05)
+        time.sleep(0.05)  # the file is written whole: read it after its last write
+        address = json.loads(file.read_text())["address"]
+        workers = [subprocess.Popen([*dask, "worker", address, "--nthreads", "1", "--no-nanny", "--no-dashboard",
+                                     "--host", "127.0.0.1", "--death-timeout", "60"], stdout=logs, stderr=logs)
+                   for _ in range(n_workers)]
+        procs += workers
+        with Client(address, timeout="30s") as c:
+            c.wait_for_workers(n_workers, timeout=60)
+        yield address, workers
+    finally:
+        for proc in reversed(procs):  # only the processes started here, by their handles
+            if proc.poll() is None:
+                proc.kill()
+            proc.wait()
+        logs.close()
+
+
+def _sweep_on(address: str, path: Path, store: Path, *extra: str) -> subprocess.Popen:
+    command = [sys.executable, "-m", "powerstroke", "sweep", str(path), "--out", str(store), "--scheduler", address,
+               *extra]
+    return subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+
+
+def _written(store: Path) -> int:
+    return len(list(store.glob("chunk-*.parquet")))
+
+
+def _kill_when_written(proc, store: Path, worker, n: int = 10) -> int:
+    """SIGKILL ``worker`` once ``n`` chunks are in ``store``; the chunks there at the kill."""
+    deadline = time.monotonic() + 240
+    while proc.poll() is None and _written(store) < n and time.monotonic() < deadline:
+        time.sleep(0.001)
+    worker.send_signal(signal.SIGKILL)
+    worker.wait()
+    return _written(store)
+
+
+@pytest.fixture(scope="module")
+def killed_reference(client, tmp_path_factory):
+    """The 120-chunk sweep, uninterrupted."""
+    folder = tmp_path_factory.mktemp("killed")
+    path = spec(folder, KILLED)
+    runner.run(load_sweep(path), folder / "reference", client=client)
+    return path, folder / "reference"
+
+
+def test_a_separate_worker_killed_mid_sweep_costs_its_chunk_and_the_other_finishes(killed_reference, tmp_path):
+    path, reference = killed_reference
+    store = tmp_path / "store"
+    with dask_processes(tmp_path, 2) as (address, workers):
+        proc = _sweep_on(address, path, store)
+        at_kill = _kill_when_written(proc, store, workers[0])
+        out, err = proc.communicate(timeout=300)
+    assert proc.returncode == 0, err[-2000:]
+    assert 10 <= at_kill < 120, "the kill landed mid-sweep"
+    assert "Traceback" not in err and "120 points in 120 chunks (0 already there, 120 computed)" in out
+    exactly_once(store, 120)
+    assert _same_by_point(store, reference)  # bit-identical: the engine is deterministic
+
+
+def test_with_no_worker_left_the_sweep_stops_in_one_line_and_a_rerun_completes_it(client, killed_reference,
+                                                                                  tmp_path):
+    path, reference = killed_reference
+    store = tmp_path / "store"
+    with dask_processes(tmp_path, 1) as (address, workers):
+        proc = _sweep_on(address, path, store, "--wait-for-workers", "2")
+        at_kill = _kill_when_written(proc, store, workers[0])
+        started = time.monotonic()
+        out, err = proc.communicate(timeout=120)
+        waited = time.monotonic() - started
+    written = _written(store)
+    assert 10 <= at_kill <= written < 120, "the kill landed mid-sweep"
+    assert proc.returncode == 2 and "Traceback" not in err, err[-2000:]
+    line = err.strip().splitlines()[-1]
+    assert line == (f"powerstroke: error: the cluster at {address} has had no worker for 2 s; {written} of 120 "
+                    f"chunks are in {store}: rerun the same command to resume"), err
+    assert waited < 30  # 2 s with no worker, then it stopped (the scheduler checked twice a second)
+    assert not list(store.glob(".tmp-*"))
+    summary = runner.run(load_sweep(path), store, client=client)  # the rerun, on another cluster
+    assert (summary["resumed"], summary["computed"]) == (written, 120 - written)
+    exactly_once(store, 120)
+    assert _same_by_point(store, reference)
+
+
 def _same_by_point(a: Path, b: Path) -> bool:
     x, y = open_sweep(a), open_sweep(b)
     return all(np.array_equal(x[v].values, y[v].values) for v in [*x.data_vars, *x.coords])
 
 
-def test_sigkill_at_any_moment_then_resume_gives_every_point_once_and_identical(client, tmp_path):
-    path = spec(tmp_path, KILLED)
+def test_sigkill_at_any_moment_then_resume_gives_every_point_once_and_identical(client, killed_reference, tmp_path):
+    path, reference = killed_reference
     s = load_sweep(path)
     n, n_chunks = 120, 120
-    runner.run(s, tmp_path / "reference", client=client)
     store = tmp_path / "store"
     env = dict(os.environ)
     command = [sys.executable, "-m", "powerstroke", "sweep", str(path), "--out", str(store), "--workers", "2"]
@@ -282,7 +418,7 @@ def test_sigkill_at_any_moment_then_resume_gives_every_point_once_and_identical(
     assert (summary["resumed"], summary["computed"]) == (written, n_chunks - written)
     exactly_once(store, n)
     assert not list(store.glob(".tmp-*"))
-    assert _same_by_point(store, tmp_path / "reference")  # bit-identical (np.array_equal, NaN nowhere)
+    assert _same_by_point(store, reference)  # bit-identical (np.array_equal, NaN nowhere)
     assert not np.isnan(open_sweep(store)["T1"].values).any()
 
 

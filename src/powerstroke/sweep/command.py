@@ -16,6 +16,16 @@ def _positive_int(text: str) -> int:
     return value
 
 
+def _seconds(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        value = -1.0
+    if not 0 <= value < float("inf"):
+        raise argparse.ArgumentTypeError(f"expected a number of seconds >= 0, got {text!r}")
+    return value
+
+
 def add_sweep_parser(sub) -> None:
     sweep = sub.add_parser("sweep", help="a parameter and condition sweep on Dask, into a resumable store")
     sweep.add_argument("spec", type=Path, metavar="SPEC.toml")
@@ -24,6 +34,9 @@ def add_sweep_parser(sub) -> None:
     sweep.add_argument("--scheduler", metavar="ADDRESS", help="a running Dask scheduler (default: a LocalCluster)")
     sweep.add_argument("--workers", type=_positive_int, metavar="N",
                        help="worker processes of the LocalCluster (default: this machine's cores)")
+    sweep.add_argument("--wait-for-workers", type=_seconds, default=None, metavar="SECONDS",
+                       help="how long the cluster may have no worker before the sweep stops, keeping the chunks "
+                            "done (default: 60)")
 
 
 def check_installed(command: str, packages: tuple[str, ...]) -> None:
@@ -52,7 +65,18 @@ def run_sweep(args) -> int:
         from ..errors import InputError
 
         raise InputError("--workers is for the LocalCluster; a --scheduler's cluster has its own")
-    s = run(sweep, args.out, scheduler=args.scheduler, workers=args.workers)
+    import logging
+
+    # distributed's client logs a worker's death ("Couldn't gather 1 keys, rescheduling") into the user's
+    # output, and asyncio a fetch abandoned for it (a traceback of AllExit when the client closes); the sweep
+    # survives the death, or stops with one line of its own
+    import distributed  # noqa: F401 - its loggers exist once it is imported
+
+    for name in [n for n in logging.root.manager.loggerDict if n == "distributed" or n.startswith("distributed.")]:
+        logging.getLogger(name).setLevel(logging.ERROR)
+    logging.getLogger("asyncio").setLevel(logging.CRITICAL)
+    wait = {} if args.wait_for_workers is None else {"wait_for_workers": args.wait_for_workers}
+    s = run(sweep, args.out, scheduler=args.scheduler, workers=args.workers, **wait)
     ds = open_sweep(args.out)
     failed = int(np.sum(ds["error"].values != ""))
     print(f"{args.out}: {s['points']} points in {s['chunks']} chunks ({s['resumed']} already there, "

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import secrets
 import sys
 import time
@@ -13,6 +14,11 @@ from . import store as st
 from .points import chunks, sweep_points
 from .spec import Sweep
 from .task import run_chunk, work_of
+
+
+#: how long a sweep waits while its cluster has no worker (a nanny restarts a dead worker in seconds; a
+#: cluster whose last worker died gets none back) before it stops, keeping the chunks done
+WAIT_FOR_WORKERS_S = 60.0
 
 
 def default_workers() -> int:
@@ -31,8 +37,11 @@ def _client(scheduler: str | None, workers: int | None):
             return Client(scheduler, timeout="10s")
         except (OSError, ValueError, TypeError) as err:
             raise InputError(f"--scheduler {scheduler}: cannot connect ({str(err).splitlines()[0]})") from None
+    # No dashboard; the scheduler's HTTP server (health routes) still starts, on 8787 by default, and warns
+    # "Port 8787 is already in use" into the user's output when another cluster has it: a free port instead.
     cluster = LocalCluster(n_workers=workers or default_workers(), threads_per_worker=1, processes=True,
-                           dashboard_address=None, silence_logs=logging.ERROR)
+                           dashboard_address=None, silence_logs=logging.ERROR,
+                           scheduler_kwargs={"dashboard": False, "dashboard_address": "127.0.0.1:0"})
     client = Client(cluster)
     client._sweep_cluster = cluster  # closed with the client, below
     return client
@@ -65,38 +74,49 @@ class Progress:
 
 
 def run(sweep: Sweep, store: str | Path, scheduler: str | None = None, workers: int | None = None, client=None,
-        task=run_chunk, show_progress: bool | None = None) -> dict:
+        task=run_chunk, show_progress: bool | None = None, wait_for_workers: float = WAIT_FOR_WORKERS_S) -> dict:
     """Compute every point of ``sweep`` not yet in ``store``; {"points", "chunks", "resumed", "computed"}.
 
     ``client``: an existing distributed.Client (else one of ``scheduler`` or a new LocalCluster);
-    ``task``: the function a worker runs per chunk (tests wrap it)."""
+    ``task``: the function a worker runs per chunk (tests wrap it); ``wait_for_workers``: seconds the cluster
+    may have no worker before the sweep stops (PowerstrokeError; the chunks done are kept)."""
     points = sweep_points(sweep)
     parts = chunks(points, sweep.chunk_size)
     done = st.prepare(Path(store), sweep, len(points), len(parts), create=False)  # refuses another spec's store
     todo = [k for k in range(len(parts)) if k not in done]
     summary = {"points": len(points), "chunks": len(parts), "resumed": len(done), "computed": len(todo)}
-    if not todo:
+    if not todo:  # nothing to compute: no cluster is started
         return summary
     progress = Progress(len(points), sum(len(parts[k]) for k in done), show_progress)
     own = client is None
     client = _client(scheduler, workers) if own else client
     try:
-        from distributed import KilledWorker, as_completed
-
         st.prepare(Path(store), sweep, len(points), len(parts))  # created once the cluster is there
-        work = client.scatter([work_of(sweep)], broadcast=True, hash=False)[0]  # a key of its own
         tag = secrets.token_hex(4)  # this run's keys: a reused client holds none of another run's
+        # The spec as a task, not scattered data: the scheduler keeps the task and computes it again on
+        # another worker when every copy of its result died with its workers (scattered data is lost then,
+        # and every chunk waiting on it is cancelled).
+        work = client.submit(json.loads, json.dumps(work_of(sweep)), key=f"sweep-{tag}-spec", pure=False)
         futures = {client.submit(task, work, list(parts[k]), points[parts[k].start:parts[k].stop].tolist(),
                                  key=f"sweep-{tag}-chunk-{k}"): k for k in todo}
-        for future in as_completed(futures):
-            try:
-                columns = future.result()
-            except KilledWorker:  # a point's failure is in its row; a chunk that kills every worker it runs on is not
-                k = futures[future]
-                raise PowerstrokeError(f"chunk {k} (points {parts[k].start}-{parts[k].stop - 1}) killed the workers "
-                                       f"that ran it (out of memory?); the chunks done are kept: rerun to resume") from None
-            st.write_chunk(Path(store), futures[future], columns)
-            progress.add(len(parts[futures[future]]))
+        written = len(done)
+
+        def write(future) -> bool:
+            nonlocal written
+            k = futures[future]
+            columns = _result(future, k, parts[k], store, written)
+            if columns is None:
+                return False
+            del futures[future]
+            st.write_chunk(Path(store), k, columns)
+            future.release()  # written: nothing to recompute should its worker die now
+            written += 1
+            progress.add(len(parts[k]))
+            return True
+
+        _collect(client, list(futures), write, wait_for_workers,
+                 lambda: f"{_where(scheduler)} has had no worker for {wait_for_workers:g} s; "
+                              f"{written} of {len(parts)} chunks are in {store}: rerun the same command to resume")
     finally:
         if own:
             cluster = getattr(client, "_sweep_cluster", None)
@@ -104,3 +124,67 @@ def run(sweep: Sweep, store: str | Path, scheduler: str | None = None, workers: 
             if cluster is not None:
                 cluster.close()
     return summary
+
+
+def _where(scheduler) -> str:
+    return f"the cluster at {scheduler}" if scheduler else "the cluster"
+
+
+def _result(future, k: int, part: range, store, written: int) -> dict | None:
+    """The chunk's columns; None when they cannot be fetched within a second (their worker died after
+    computing them: Dask computes them again, on a worker there may not be); else one line, as a point's
+    failure is in its row and a chunk's is not."""
+    from distributed import KilledWorker
+
+    where = f"chunk {k} (points {part.start}-{part.stop - 1})"
+    kept = f"the {written} chunks done are kept in {store}: rerun to resume"
+    try:
+        return future.result(timeout=1)
+    except TimeoutError:
+        return None
+    except KilledWorker:  # it killed every worker it ran on (Dask's allowed-failures)
+        raise PowerstrokeError(f"{where} killed the workers that ran it (out of memory?); {kept}") from None
+    except Exception as err:  # noqa: BLE001 - e.g. a --scheduler worker without powerstroke, a cluster gone
+        first = (str(err).splitlines() or [""])[0]
+        raise PowerstrokeError(f"{where} failed on its worker ({type(err).__name__}: {first}); {kept}") from None
+
+
+def _collect(client, futures, write, wait_for_workers: float, message) -> None:
+    """``write`` each future as it completes; a PowerstrokeError once the cluster has had no worker for
+    ``wait_for_workers`` seconds (its tasks would wait for one forever)."""
+    from distributed import as_completed
+
+    pending = as_completed(futures)
+    idle_since, checked = None, 0.0
+    while not pending.is_empty():
+        wrote, stuck = False, False
+        for future in pending.next_batch(block=False):
+            # a result lost with its worker is computed again and yielded again: not fetched now (a fetch
+            # waits for the new computation, on a worker there may not be); after one fetch timed out, the
+            # rest of the batch waits for the check below
+            if stuck or future.status in ("lost", "pending"):
+                pending.add(future)
+            elif write(future):
+                wrote = True
+            else:
+                stuck = True
+                pending.add(future)
+        if wrote:
+            continue
+        now = time.monotonic()
+        if now - checked >= 0.5:  # an RPC to the scheduler: twice a second at most
+            checked = now
+            if _n_workers(client):
+                idle_since = None
+            elif idle_since is None:
+                idle_since = now
+            elif now - idle_since >= wait_for_workers:
+                raise PowerstrokeError(message())
+        time.sleep(0.02)
+
+
+def _n_workers(client) -> int:
+    try:
+        return len(client.nthreads())
+    except Exception:  # noqa: BLE001 - the scheduler unreachable: no worker either
+        return 0
