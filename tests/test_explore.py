@@ -68,6 +68,84 @@ def test_runs_beyond_the_limit_wait_their_turn(server, monkeypatch):
     assert status == 429 and "runs are going already" in answer["error"]
 
 
+def _raw(server, body: bytes, length: int | None = None, wait_s: float = 30.0):
+    """(status, JSON answer) of a POST /api/job sent byte for byte on a socket of its own, announcing ``length``
+    bytes (default: the body's); (None, None) when the server closes the connection without an answer."""
+    import socket
+
+    host, port = server.server_address[:2]
+    head = (f"POST /api/job HTTP/1.1\r\nHost: 127.0.0.1:{port}\r\nContent-Type: application/json\r\n"
+            f"Content-Length: {len(body) if length is None else length}\r\n\r\n").encode()
+    with socket.create_connection((host, port), timeout=wait_s) as sock:
+        sock.sendall(head + body)
+        data = b""
+        while chunk := sock.recv(65536):
+            data += chunk
+    if not data:
+        return None, None
+    status_line, _, rest = data.partition(b"\r\n")
+    answer = rest.partition(b"\r\n\r\n")[2]
+    return int(status_line.split()[1]), json.loads(answer)
+
+
+@pytest.mark.parametrize("body, fragment", [
+    (b"[" * 100_000 + b"]" * 100_000, "nested too deeply (at most 16 levels)"),  # RecursionError in the parser
+    (json.dumps({"kind": "run", "protocol": {"step": [{"kind": {"a": [[[[[[[[[[[[[[[1]]]]]]]]]]]]]]]}}]}}).encode(),
+     "nested too deeply"),  # parsed, and deeper than any request the page sends
+    (b'{"kind": ["run"]}', "kind: a list is not one of run, ladder"),  # unhashable: a TypeError in `in KINDS`
+    (b'{"kind": 5}', "kind: 5 is not one of run"),
+    (b'{"kind": "walk"}', 'kind: "walk" is not one of run'),
+    (b"[1, 2]", "expected a JSON object"),
+    (b'{"kind": "run", "overlays": 5}', "overlays: expected a list or null, got 5"),  # was a TypeError in the job
+    (b'{"kind": "run", "overlays": [5]}', "overlays[1]: expected a model's name, got 5"),
+    (b'{"kind": "run", "protocol": []}', "protocol: expected a table, got a list"),
+    (b'{"kind": "run", "params": {"A01": [1]}}', "params.A01: expected a number or a string"),
+    (b'{"kind": "steady", "relation": ["force-velocity"]}', "relation: expected a string"),
+    (b'{"kind": "ladder", "amplitudes": {"a": 1}}', "amplitudes: expected a string or a list"),
+    (b'{"kind": "ladder", "duration": true}', "duration: expected a string or a number, got true"),
+    (b'{"kind": "run", "model": 3}', "model: expected a string or null, got 3"),
+    (b"{not json", "not JSON"),
+    (b"\xff\xfe", "not JSON"),
+])
+def test_every_bad_body_is_answered_400_with_one_line(server, body, fragment):
+    status, answer = _raw(server, body)
+    assert status == 400, (status, answer)
+    assert set(answer) == {"error"} and "\n" not in answer["error"] and fragment in answer["error"], answer
+
+
+def test_a_body_shorter_than_announced_is_answered(server, monkeypatch):
+    """Announced 100 bytes, sent 15: answered 400 when the client is done sending, 408 after the handler's
+    socket timeout (0.5 s here, READ_TIMEOUT_S = 10 s in use) when it waits; never a thread held forever, and
+    the server answers others meanwhile and after."""
+    import socket
+    import time
+
+    from powerstroke.explore import server as srv
+
+    assert srv.Handler.timeout == srv.READ_TIMEOUT_S == 10
+    monkeypatch.setattr(srv.Handler, "timeout", 0.5)
+    started = time.monotonic()
+    status, answer = _raw(server, b'{"kind"', length=100)
+    assert status == 408 and answer["error"] == "the request's body did not arrive within 0.5 s", answer
+    assert 0.4 < time.monotonic() - started < 5
+    host, port = server.server_address[:2]
+    head = (f"POST /api/job HTTP/1.1\r\nHost: 127.0.0.1:{port}\r\nContent-Type: application/json\r\n"
+            f"Content-Length: 100\r\n\r\n").encode()
+    with socket.create_connection((host, port), timeout=30) as sock:
+        sock.sendall(head + b'{"kind": "run"}')
+        sock.shutdown(socket.SHUT_WR)  # the client is done: 15 of 100 bytes
+        data = sock.recv(65536)
+    assert data.startswith(b"HTTP/1.0 400") and b"ended after 15 of 100 bytes" in data, data
+    assert _request(server, "/api/meta")[0] == 200
+
+
+def test_the_body_size_limit_holds(server):
+    status, answer = _raw(server, b"", length=4_000_001)  # announced beyond MAX_BODY: not read
+    assert status == 413 and "at most 4000000 bytes" in answer["error"]
+    status, answer = _raw(server, b"x", length=-1)
+    assert status == 413
+
+
 def test_binds_this_machine_only_by_default(server):
     assert server.server_address[0] == "127.0.0.1"
     assert server.url.startswith("http://127.0.0.1:")

@@ -102,6 +102,60 @@ def admitted_range(m, p, name: str, bounds) -> list[float]:
 
 # --- reading the page's fields ------------------------------------------------------------------------------
 
+MAX_DEPTH = 16  #: nesting of a request (a protocol's is 4: body, protocol, step list, step)
+_SCALAR = (str, int, float)
+#: a request's fields and their types: what the page sends (anything else is refused before a job starts,
+#: not met as a TypeError inside one)
+FIELDS = {"kind": (str,), "model": (str, type(None)), "params": (dict, type(None)), "overlays": (list, type(None)),
+          "protocol": (dict,), "relation": (str,), "amplitudes": (str, list), "duration": _SCALAR,
+          "recovery": _SCALAR, "temperature": (*_SCALAR, type(None))}
+_TYPE_NAMES = {str: "a string", int: "a number", float: "a number", dict: "a table", list: "a list",
+               type(None): "null"}
+
+
+def depth(obj) -> int:
+    """The nesting depth of a parsed JSON value (iterative: a deep body cannot exhaust the stack here)."""
+    deepest, stack = 0, [(obj, 1)]
+    while stack:
+        value, d = stack.pop()
+        if isinstance(value, (dict, list)):
+            deepest = max(deepest, d)
+            if d <= MAX_DEPTH:  # no need to walk further than the limit
+                stack.extend((v, d + 1) for v in (value.values() if isinstance(value, dict) else value))
+    return deepest
+
+
+def check_request(request, kinds) -> str:
+    """The request's kind, once its fields have the types the page sends; InputError (one line) otherwise."""
+    if not isinstance(request, dict):
+        raise InputError("the request: expected a JSON object {\"kind\": ..., ...}")
+    kind = request.get("kind")
+    if not isinstance(kind, str) or kind not in kinds:
+        raise InputError(f"kind: {_shown(kind)} is not one of {', '.join(kinds)}")
+    for key, types in FIELDS.items():
+        if key in request and (not isinstance(request[key], types) or isinstance(request[key], bool)):
+            allowed = " or ".join(dict.fromkeys(_TYPE_NAMES[t] for t in types))
+            raise InputError(f"{key}: expected {allowed}, got {_shown(request[key])}")
+    for key in ("params",):
+        for name, value in (request.get(key) or {}).items():
+            if not isinstance(value, _SCALAR) or isinstance(value, bool):
+                raise InputError(f"params.{name}: expected a number or a string, got {_shown(value)}")
+    for i, name in enumerate(request.get("overlays") or []):
+        if not isinstance(name, str):
+            raise InputError(f"overlays[{i + 1}]: expected a model's name, got {_shown(name)}")
+    if isinstance(request.get("amplitudes"), list):
+        for i, value in enumerate(request["amplitudes"]):
+            if not isinstance(value, _SCALAR) or isinstance(value, bool):
+                raise InputError(f"amplitudes[{i + 1}]: expected a number or a string, got {_shown(value)}")
+    return kind
+
+
+def _shown(value) -> str:
+    text = json.dumps(value) if not isinstance(value, (dict, list)) else type(value).__name__.replace(
+        "dict", "a table").replace("list", "a list")
+    return text if len(text) <= 40 else text[:37] + "..."
+
+
 def parameters(model_name, values: dict | None):
     """The model's published set with the page's values applied, as ``--set "NAME=VALUE UNIT"`` would."""
     from ..models import get_model

@@ -31,6 +31,7 @@ POLL_S = 0.25  #: how long a poll waits for the job to finish
 MAX_RUNNING = 4  #: jobs running at once; more are refused (429) until one ends
 KEEP_JOBS = 32  #: finished jobs kept for their results
 MAX_BODY = 4_000_000  #: bytes of a request body (a protocol is a few hundred)
+READ_TIMEOUT_S = 10.0  #: a client silent this long mid-request is answered 408 and its thread freed
 STATIC = {"/": ("index.html", "text/html"), "/app.js": ("app.js", "text/javascript"),
           "/style.css": ("style.css", "text/css")}
 
@@ -109,6 +110,7 @@ class Jobs:
 
 class Handler(BaseHTTPRequestHandler):
     server_version = "powerstroke-explore"
+    timeout = READ_TIMEOUT_S  # the socket's (StreamRequestHandler): a body announced and not sent frees its thread
 
     def log_message(self, format, *args):  # quiet: the terminal shows the address and errors only
         pass
@@ -125,6 +127,26 @@ class Handler(BaseHTTPRequestHandler):
         return self.headers.get("Host", "") not in names
 
     def do_GET(self):
+        self._answer(self._get)
+
+    def do_POST(self):
+        self._answer(self._post)
+
+    def _answer(self, handle):
+        """Every request gets an answer: an error is one line of JSON, never a closed connection."""
+        try:
+            handle()
+        except TimeoutError:  # the client announced more than it sent
+            self.close_connection = True
+            self._json(408, {"error": f"the request's body did not arrive within {self.timeout:g} s"})
+        except ConnectionError:  # the page went away
+            self.close_connection = True
+        except Exception as err:  # noqa: BLE001 - a bug here is one line for the page and the terminal
+            line = f"powerstroke: internal error: {type(err).__name__}: {err}".splitlines()[0]
+            print(f"explore: {self.command} {self.path} failed: {line}", file=sys.stderr)
+            self._json(500, {"error": line})
+
+    def _get(self):
         if self._foreign():
             return self._json(403, {"error": "this server answers its own page only"})
         if self.path in STATIC:
@@ -141,22 +163,34 @@ class Handler(BaseHTTPRequestHandler):
             return self._json(200, job.answer())
         return self._json(404, {"error": f"no such page {self.path}"})
 
-    def do_POST(self):
+    def _post(self):
         # a JSON body cannot come from another site's form without the browser asking first (CORS preflight,
         # which this server never grants): no other page can start runs here
         if self._foreign() or self.headers.get("Content-Type", "").split(";")[0].strip() != "application/json":
             return self._json(403, {"error": "this server answers its own page only (JSON requests)"})
         try:
             length = int(self.headers.get("Content-Length", 0))
-            if not 0 <= length <= MAX_BODY:
-                return self._json(413, {"error": "request too large"})
-            request = json.loads(self.rfile.read(length) or b"{}")
+        except ValueError:
+            return self._json(400, {"error": "Content-Length: expected a number of bytes"})
+        if not 0 <= length <= MAX_BODY:
+            self.close_connection = True  # its body is not read
+            return self._json(413, {"error": f"request too large: at most {MAX_BODY} bytes"})
+        body = self.rfile.read(length)
+        if len(body) < length:
+            return self._json(400, {"error": f"the request's body ended after {len(body)} of {length} bytes"})
+        try:
+            request = json.loads(body or b"{}")
+        except RecursionError:  # nested deeper than the parser's stack
+            return self._json(400, {"error": f"the request is nested too deeply (at most {api.MAX_DEPTH} levels)"})
         except (ValueError, UnicodeDecodeError):
             return self._json(400, {"error": "the request is not JSON"})
+        if api.depth(request) > api.MAX_DEPTH:
+            return self._json(400, {"error": f"the request is nested too deeply (at most {api.MAX_DEPTH} levels)"})
         if self.path == "/api/job":
-            kind = request.get("kind") if isinstance(request, dict) else None
-            if kind not in KINDS:
-                return self._json(400, {"error": f"kind: one of {', '.join(KINDS)}"})
+            try:
+                kind = api.check_request(request, KINDS)
+            except PowerstrokeError as err:
+                return self._json(400, {"error": api.cli_line(err)})
             job = self.server.jobs.start(kind, request)
             if job is None:
                 return self._json(429, {"error": f"powerstroke: error: {MAX_RUNNING} runs are going already; wait "
