@@ -11,20 +11,32 @@
 #
 # The thesis's two-state cross-bridge model of a half-sarcomere: its steady state (chapter 4), a fast
 # length step (chapter 5), a ladder of steps run in one batch, and the same step through the peer models.
-# Open this file as a notebook with jupytext (`jupytext --to notebook 01_tour.py`), or run it as a script:
-# `python notebooks/01_tour.py` writes its figures beside it in the working folder.
+# Open this file as a notebook with jupytext (`jupytext --to notebook 01_tour.py`), or run it as a script
+# from any folder: `python notebooks/01_tour.py` writes its figures into `$POWERSTROKE_NOTEBOOK_OUT` (default: a new
+# temporary folder, which it prints).
 # Internal units: nm, ms, pN; a velocity in nm/ms is um/s per half-sarcomere, + = stretch.
 
 # %%
+import os
+import sys
+import tempfile
+from pathlib import Path
+
 import matplotlib
 
-matplotlib.use("Agg")  # a script writes files; in Jupyter, drop this line to see the figures inline
+if "IPython" not in sys.modules and "MPLBACKEND" not in os.environ:
+    matplotlib.use("Agg")  # a script writes files; in Jupyter the figures show inline
 import matplotlib.pyplot as plt
 import numpy as np
 
 import powerstroke as ps
 from powerstroke.analysis import hill_tension
 from powerstroke.protocols.schema import Hold, LengthStep, Protocol
+
+# Files go to $POWERSTROKE_NOTEBOOK_OUT, else to a new temporary folder: never into the checkout.
+OUT = Path(os.environ.get("POWERSTROKE_NOTEBOOK_OUT") or tempfile.mkdtemp(prefix="powerstroke-notebook-"))
+OUT.mkdir(parents=True, exist_ok=True)
+print("files go to", OUT)
 
 p = ps.THESIS
 print(p.T0, "pN isometric tension per half thick filament;", p.V_m, "um/s maximal shortening speed")
@@ -43,7 +55,7 @@ a.legend()
 b.plot(v / p.V_m, s.energy_rate / s.energy_rate[v.size // 2])
 b.set(xlabel="v / V_m", ylabel="energy rate / isometric")
 fig.tight_layout()
-fig.savefig("tour_steady.png", dpi=100)
+fig.savefig(OUT / "tour_steady.png", dpi=100)
 print("tension at -0.5 V_m:", float(ps.steady_state(-0.5 * p.V_m).tension[0] / p.T0), "T0")
 
 # %% [markdown]
@@ -54,7 +66,7 @@ r = ps.simulate(Protocol(steps=(Hold(1.0), LengthStep(-4.0, 0.2, 20.0))))
 fig, ax = plt.subplots(figsize=(6, 3.5))
 ax.plot(r.t, r.tension / r.T0)
 ax.set(xlabel="t [ms]", ylabel="T / T0", xlim=(0.5, 8), title="a 4 nm release in 0.2 ms")
-fig.savefig("tour_step.png", dpi=100)
+fig.savefig(OUT / "tour_step.png", dpi=100)
 print("solver:", dict(r.stats)["steps"], "steps")
 
 # %% [markdown]
@@ -72,7 +84,7 @@ ax.plot(amplitudes, ladder.T1[:, 0], "o-", label="T1")
 ax.plot(amplitudes, ladder.T2[:, 0], "s-", label="T2")
 ax.set(xlabel="step [nm per half-sarcomere]", ylabel="T / T0")
 ax.legend()
-fig.savefig("tour_ladder.png", dpi=100)
+fig.savefig(OUT / "tour_ladder.png", dpi=100)
 print("failed runs:", int(np.sum(ladder.error != "")))
 
 # %% [markdown]

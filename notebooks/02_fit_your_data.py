@@ -15,26 +15,45 @@
 # (docs/fitting.md). `powerstroke fit force-length --data FILE.csv --out fits` does the same from the shell.
 
 # %%
+import os
+import sys
+import tempfile
+from pathlib import Path
+
 import matplotlib
 
-matplotlib.use("Agg")  # a script writes files; in Jupyter, drop this line to see the figures inline
+if "IPython" not in sys.modules and "MPLBACKEND" not in os.environ:
+    matplotlib.use("Agg")  # a script writes files; in Jupyter the figures show inline
 import matplotlib.pyplot as plt
 import numpy as np
 
 import powerstroke as ps
 from powerstroke.fitting import fit_force_length, read_user_csv
 from powerstroke.fitting.userdata import from_arrays
-from pathlib import Path
 
-HERE = Path(__file__).resolve().parent if "__file__" in globals() else Path.cwd()  # Jupyter starts in this folder
-EXAMPLES = HERE.parent / "examples" / "data"  # the repository's examples
+# Files go to $POWERSTROKE_NOTEBOOK_OUT, else to a new temporary folder: never into the checkout.
+OUT = Path(os.environ.get("POWERSTROKE_NOTEBOOK_OUT") or tempfile.mkdtemp(prefix="powerstroke-notebook-"))
+OUT.mkdir(parents=True, exist_ok=True)
+print("files go to", OUT)
 
 # %% [markdown]
 # ## From a CSV: the force-length corners of Gordon, Huxley & Julian (1966)
+#
+# The five corners ship with powerstroke (its package data, wherever it is installed); written here as a
+# CSV of yours would be, with its units in the header, as `examples/data/gordon1966_corners_length.csv` is.
 
 # %%
-print((EXAMPLES / "gordon1966_corners_length.csv").read_text())
-fl = fit_force_length(read_user_csv(EXAMPLES / "gordon1966_corners_length.csv"))
+import csv
+from importlib.resources import files
+
+with files("powerstroke.data").joinpath("gordon1966_corners.csv").open() as f:
+    corners = list(csv.DictReader(line for line in f if not line.startswith("#")))
+mine_csv = OUT / "gordon1966_corners_length.csv"
+mine_csv.write_text("sarcomere_length [um], tension [%]\n"
+                    + "".join(f"{float(c['sarcomere_length_um']):.2f}, {100 * float(c['relative_tension']):g}\n"
+                              for c in corners))
+print(mine_csv.read_text())
+fl = fit_force_length(read_user_csv(mine_csv))
 for name, value, se, unit, why in zip(fl.names, fl.estimates, fl.standard_errors, fl.units, fl.identifiability):
     print(f"{name:10s} {value:.4g} +- {se:.2g} {unit}  {why}")  # why: the reason it is flagged not identifiable
 print("method:", fl.method, "; held:", list(fl.held))
@@ -59,7 +78,7 @@ ax.plot(grid / 1e3, overlap_bridges(grid, fitted) / overlap_bridges(2100.0, fitt
 ax.plot(grid / 1e3, overlap_bridges(grid, ps.THESIS) / overlap_bridges(2100.0, ps.THESIS), "--", label="thesis")
 ax.set(xlabel="sarcomere length [um]", ylabel="relative tension")
 ax.legend()
-fig.savefig("fit_force_length.png", dpi=100)
+fig.savefig(OUT / "fit_force_length.png", dpi=100)
 print("residuals:", np.round(mine.residuals, 4))
 print("correlations:\n", np.round(mine.correlation, 2))
 

@@ -14,19 +14,26 @@
 # steady curves as an OpenSim muscle.
 
 # %%
-import matplotlib
-
-matplotlib.use("Agg")  # a script writes files; in Jupyter, drop this line to see the figures inline
+import os
+import sys
+import tempfile
 from pathlib import Path
 
+import matplotlib
+
+if "IPython" not in sys.modules and "MPLBACKEND" not in os.environ:
+    matplotlib.use("Agg")  # a script writes files; in Jupyter the figures show inline
 import matplotlib.pyplot as plt
 import numpy as np
 
 import powerstroke as ps
 from powerstroke.protocols.schema import Activate, Activation, Hold, Protocol, Ramp, Series
 
-HERE = Path(__file__).resolve().parent if "__file__" in globals() else Path.cwd()  # Jupyter starts in this folder
-EXAMPLES = HERE.parent / "examples"  # the repository's examples
+# Files go to $POWERSTROKE_NOTEBOOK_OUT, else to a new temporary folder: never into the checkout.
+OUT = Path(os.environ.get("POWERSTROKE_NOTEBOOK_OUT") or tempfile.mkdtemp(prefix="powerstroke-notebook-"))
+OUT.mkdir(parents=True, exist_ok=True)
+print("files go to", OUT)
+
 p = ps.THESIS
 
 # %% [markdown]
@@ -49,7 +56,7 @@ for label, r in (("isometric", held), ("shortening 0.3 V_m", shortening)):
     ax.plot(r.t, r.energetics.energy_rate / r.energetics.E0, label=label)
 ax.set(xlabel="t [ms]", ylabel="energy rate / E0")
 ax.legend()
-fig.savefig("beyond_fenn.png", dpi=100)
+fig.savefig(OUT / "beyond_fenn.png", dpi=100)
 
 # %% [markdown]
 # ## A twitch and a stimulus train
@@ -70,7 +77,7 @@ ax.plot(twitch.t, twitch.tension / twitch.T0, label="one stimulus")
 ax.plot(train.t, train.tension / train.T0, label="8 at 20 Hz")
 ax.set(xlabel="t [ms]", ylabel="T / T0")
 ax.legend()
-fig.savefig("beyond_twitch.png", dpi=100)
+fig.savefig(OUT / "beyond_twitch.png", dpi=100)
 
 # %% [markdown]
 # ## Half-sarcomeres in series
@@ -86,7 +93,7 @@ print(f"spread of sarcomere lengths: {fibre.spread[0]:.0f} nm at the start, {fib
 fig, ax = plt.subplots(figsize=(6, 3.5))
 ax.plot(fibre.t, fibre.spread)
 ax.set(xlabel="t [ms]", ylabel="longest - shortest sarcomere [nm]", title="fixed-end tetanus at 2.6 um")
-fig.savefig("beyond_series.png", dpi=100)
+fig.savefig(OUT / "beyond_series.png", dpi=100)
 
 # %% [markdown]
 # ## A MATMyoSim protocol file
@@ -95,7 +102,12 @@ fig.savefig("beyond_series.png", dpi=100)
 # header and runs it as a powerstroke protocol (docs/formats.md says what maps exactly).
 
 # %%
-protocol = ps.load_protocol(EXAMPLES / "myosim" / "matmyosim_shortening.txt")
+# the table of examples/myosim/matmyosim_shortening.txt, written here: 1 ms rows (dt in s), 50 at rest (pCa 9),
+# 400 activated, 100 shortening by 1.05 nm each (dhsl, nm per half-sarcomere; Mode -1: length control), 50 held
+rows = [(0, -2, 9)] * 50 + [(0, -2, 4.5)] * 400 + [(-1.05, -1, 4.5)] * 100 + [(0, -2, 4.5)] * 50
+table = OUT / "matmyosim_shortening.txt"
+table.write_text("dt\tdhsl\tMode\tpCa\n" + "".join(f"0.001\t{d:g}\t{m}\t{c:g}\n" for d, m, c in rows))
+protocol = ps.load_protocol(table)
 print(protocol.name)
 print([step.kind for step in protocol.steps])
 r = ps.simulate(protocol)
@@ -112,7 +124,7 @@ from powerstroke.export.opensim import fit_muscle, osim_fragment
 
 fit = fit_muscle()
 print(fit.summary())
-Path("thesis_muscle.osim").write_text(osim_fragment(fit))
+(OUT / "thesis_muscle.osim").write_text(osim_fragment(fit))
 c = fit.curves
 fig, (a, b) = plt.subplots(1, 2, figsize=(9, 3.5))
 a.plot(c.sarcomere_length, c.force_length, "o", ms=3, label="powerstroke")
@@ -123,4 +135,4 @@ b.plot(c.velocity, c.force_velocity, "o", ms=3)
 b.plot(c.velocity, fit.fv(c.velocity / (fit.max_contraction_velocity * fit.optimal_sarcomere_length_um / 2)))
 b.set(xlabel="velocity [um/s per half-sarcomere]", ylabel="F / F_iso")
 fig.tight_layout()
-fig.savefig("beyond_opensim.png", dpi=100)
+fig.savefig(OUT / "beyond_opensim.png", dpi=100)
