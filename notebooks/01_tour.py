@@ -66,6 +66,7 @@ r = ps.simulate(Protocol(steps=(Hold(1.0), LengthStep(-4.0, 0.2, 20.0))))
 fig, ax = plt.subplots(figsize=(6, 3.5))
 ax.plot(r.t, r.tension / r.T0)
 ax.set(xlabel="t [ms]", ylabel="T / T0", xlim=(0.5, 8), title="a 4 nm release in 0.2 ms")
+fig.tight_layout()  # the axis labels inside the canvas
 fig.savefig(OUT / "tour_step.png", dpi=100)
 print("solver:", dict(r.stats)["steps"], "steps")
 
@@ -84,6 +85,7 @@ ax.plot(amplitudes, ladder.T1[:, 0], "o-", label="T1")
 ax.plot(amplitudes, ladder.T2[:, 0], "s-", label="T2")
 ax.set(xlabel="step [nm per half-sarcomere]", ylabel="T / T0")
 ax.legend()
+fig.tight_layout()  # the axis labels inside the canvas
 fig.savefig(OUT / "tour_ladder.png", dpi=100)
 print("failed runs:", int(np.sum(ladder.error != "")))
 

@@ -78,6 +78,7 @@ ax.plot(grid / 1e3, overlap_bridges(grid, fitted) / overlap_bridges(2100.0, fitt
 ax.plot(grid / 1e3, overlap_bridges(grid, ps.THESIS) / overlap_bridges(2100.0, ps.THESIS), "--", label="thesis")
 ax.set(xlabel="sarcomere length [um]", ylabel="relative tension")
 ax.legend()
+fig.tight_layout()  # the axis labels inside the canvas
 fig.savefig(OUT / "fit_force_length.png", dpi=100)
 print("residuals:", np.round(mine.residuals, 4))
 print("correlations:\n", np.round(mine.correlation, 2))

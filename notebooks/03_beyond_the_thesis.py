@@ -56,6 +56,7 @@ for label, r in (("isometric", held), ("shortening 0.3 V_m", shortening)):
     ax.plot(r.t, r.energetics.energy_rate / r.energetics.E0, label=label)
 ax.set(xlabel="t [ms]", ylabel="energy rate / E0")
 ax.legend()
+fig.tight_layout()  # the axis labels inside the canvas
 fig.savefig(OUT / "beyond_fenn.png", dpi=100)
 
 # %% [markdown]
@@ -77,6 +78,7 @@ ax.plot(twitch.t, twitch.tension / twitch.T0, label="one stimulus")
 ax.plot(train.t, train.tension / train.T0, label="8 at 20 Hz")
 ax.set(xlabel="t [ms]", ylabel="T / T0")
 ax.legend()
+fig.tight_layout()  # the axis labels inside the canvas
 fig.savefig(OUT / "beyond_twitch.png", dpi=100)
 
 # %% [markdown]
@@ -93,6 +95,7 @@ print(f"spread of sarcomere lengths: {fibre.spread[0]:.0f} nm at the start, {fib
 fig, ax = plt.subplots(figsize=(6, 3.5))
 ax.plot(fibre.t, fibre.spread)
 ax.set(xlabel="t [ms]", ylabel="longest - shortest sarcomere [nm]", title="fixed-end tetanus at 2.6 um")
+fig.tight_layout()  # the axis labels inside the canvas
 fig.savefig(OUT / "beyond_series.png", dpi=100)
 
 # %% [markdown]

@@ -222,12 +222,21 @@ def test_run_plot_zooms_on_each_length_step(monkeypatch, tmp_path):
     from powerstroke.protocols.schema import Activate, LengthStep, Protocol
     from powerstroke.simulation import simulate
 
-    titles = []
-    monkeypatch.setattr(matplotlib.figure.Figure, "savefig",
-                        lambda fig, path, **kw: titles.extend(ax.get_title() for ax in fig.axes))
+    titles, labels = [], []
+
+    def saved(fig, path, **kw):
+        titles.extend(ax.get_title() for ax in fig.axes)
+        labels.extend((ax.get_xlabel(), ax.get_ylabel()) for ax in fig.axes)
+
+    monkeypatch.setattr(matplotlib.figure.Figure, "savefig", saved)
     result = simulate(Protocol(steps=(Activate(30.0), LengthStep(-2.0, 0.2, 5.0), LengthStep(1.0, 1.0, 5.0))))
     plot_run(result, tmp_path / "x.png")
     assert [t for t in titles if t.startswith("step")] == ["step 2: -2 nm in 0.2 ms", "step 3: +1 nm in 1 ms"]
+    # every axis labelled: the two full-width panels, each zoom's tension (left) and length (right, a twin
+    # axis with no x label of its own: it shares its zoom's)
+    assert labels[:2] == [("time [ms]", "tension / T0"), ("time [ms]", "length change\n[nm / half-sarcomere]")]
+    assert sorted(labels[2:]) == sorted([("time [ms]", "tension / T0 (black)")] * 2
+                                        + [("", "length change [nm] (grey)")] * 2)
 
 
 def test_steps_refuses_a_temperature_the_model_was_not_identified_at(capsys):

@@ -53,7 +53,8 @@ def plot_experiment(experiment, results, fmt: str) -> bytes:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, ax = plt.subplots(figsize=(6.0, 4.2))
+    # the legend beside the axes, not on them: with six models and two curves each it would cover the data
+    fig, ax = plt.subplots(figsize=(8.4, 4.2), layout="constrained")
     if experiment.reference is not None:
         for k, (label, (x, y)) in enumerate(experiment.reference().items()):
             style = dict(color="0.55", lw=2.5, zorder=1) if len(x) > 20 else dict(
@@ -67,9 +68,8 @@ def plot_experiment(experiment, results, fmt: str) -> bytes:
     ax.set_xlabel(experiment.xlabel)
     ax.set_ylabel(experiment.ylabel)
     ax.set_title(experiment.title, fontsize=10)
-    ax.legend(fontsize=7, frameon=False)
+    fig.legend(loc="outside right upper", fontsize=7, frameon=False)
     ax.grid(alpha=0.3)
-    fig.tight_layout()
     buffer = io.BytesIO()
     fig.savefig(buffer, dpi=110, format=fmt)
     plt.close(fig)

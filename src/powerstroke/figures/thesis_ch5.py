@@ -24,6 +24,13 @@ COLORS = ("k", "tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple", "
 TIME_WINDOW_MS = (-0.5, 15.0)  #: of the step time courses, from the start of the step
 
 
+def _no_dots(drawn: str, more: str = "") -> str:
+    """The note of a figure whose thesis caption promises Ford et al.'s dots: what is drawn in their place."""
+    return (f"the caption's dots, Ford et al.'s (1977) T1 and T2 curves, are not drawn: no digitised curve exists "
+            f"(shared/data/README.md); drawn instead, as red crosses with their tolerance as error bars: {drawn}"
+            + (f"; {more}" if more else ""))
+
+
 def _conditions(what: str, p: ParameterSet) -> str:
     return f"{what} {STEP}; {p.temperature_ref:g} C"
 
@@ -87,7 +94,9 @@ def fig_5_1(p: ParameterSet) -> FigureData:
         _conditions("0.2 ms fifth-order length steps", p),
         (_ladder_panel((*_ladder_series(LADDER_NM, 0.2, p),
                         _t1_zero(0.2, "0.2 ms steps"), _t2_zero())),),
-        ("beyond about 6.6 nm a release leaves the fibre slack, shortening under the 1% floor until it has "
+        (_no_dots("their two characteristic points, the release where T1 reaches 0 and the releases where T2 "
+                  "nears 0"),
+         "beyond about 6.6 nm a release leaves the fibre slack, shortening under the 1% floor until it has "
          "caught up with the command, and from about 8 nm every release ends in the same isotonic state; T2 is "
          "then about 0.1 T0 whatever the release, so it reaches 'near zero' near 8 nm, not at Ford et al.'s "
          "13-14 nm "
@@ -110,7 +119,8 @@ def fig_5_3(p: ParameterSet) -> FigureData:
         (_ladder_panel((*_ladder_series(LADDER_NM, 1.0, p, tag=", 1 ms"),
                         *_ladder_series(LADDER_NM, 0.1, p, line="dotted", tag=", 0.1 ms"),
                         _t1_zero(0.1, "0.1 ms steps"))),),
-        ("Ford et al.'s 1 ms data are known only as features (T1 flatter than for 0.2 ms, T2 nearly unchanged); "
+        (_no_dots("the release where T1 reaches 0 for 0.1 ms steps"),
+         "Ford et al.'s 1 ms data are known only as features (T1 flatter than for 0.2 ms, T2 nearly unchanged); "
          "they are checked, not drawn",),
     )
 
@@ -131,12 +141,16 @@ def fig_5_5(p: ParameterSet) -> FigureData:
 
 
 def fig_5_6(p: ParameterSet) -> FigureData:
+    t2, tol, _ = fhs_feature("t2_zero_release", 0.2)
     return FigureData(
         "5.6", "T1 and T2 as functions of step amplitude following sudden length changes of 0.01 ms ramp duration. "
         "The dots are the experimental data for T1 and T2 with 0.2 ms duration from Ford et al. (1977).",
         _conditions("0.01 ms length steps from 3 to -5 nm", p),
         (_ladder_panel((*_ladder_series(FAST_LADDER_NM, 0.01, p),
                         _t1_zero(0.2, "0.2 ms steps"))),),
+        (_no_dots("one point, the release where T1 reaches 0 for 0.2 ms steps",
+                  f"their T2 point (T2 near 0 for releases of {t2 - tol:g}-{t2 + tol:g} nm) lies outside this "
+                  f"figure's +3 to -5 nm"),),
     )
 
 
@@ -231,8 +245,9 @@ def fig_5_11(p: ParameterSet) -> FigureData:
         (_ladder_panel((*_ladder_series(LADDER_NM, 0.2, p, temperature=warm, tag=f", {warm:g} C"),
                         *_ladder_series(LADDER_NM, 0.2, p, temperature=cold, line="dotted", tag=f", {cold:g} C"),
                         _t1_zero(0.2, "0.2 ms steps, 0-3 C"))),),
-        ("T1 and T2 are relative to the isometric tension at each temperature; the 1 C ladder is added for "
-         "comparison",),
+        (_no_dots("one point, the release where T1 reaches 0 for 0.2 ms steps at 0-3 C"),
+         "T1 and T2 are relative to the isometric tension at each temperature; the 1 C ladder is added for "
+         "comparison"),
     )
 
 

@@ -21,6 +21,7 @@ def plot_run(result, path: str | Path) -> None:
     ax_l = fig.add_subplot(grid[1, :], sharex=ax_t)
     ax_t.plot(result.t, result.tension / result.T0, "k-", lw=1)
     ax_t.set_ylabel("tension / T0")
+    ax_t.set_xlabel("time [ms]")  # every panel its own label: the two are read apart
     ax_l.plot(result.t, result.length, "k-", lw=1)
     ax_l.set_ylabel("length change\n[nm / half-sarcomere]")
     ax_l.set_xlabel("time [ms]")
@@ -28,7 +29,7 @@ def plot_run(result, path: str | Path) -> None:
         for ax in (ax_t, ax_l):
             ax.axvline(seg.t0, color="0.85", lw=0.5)
     for k, (number, step, start) in enumerate(shown):
-        _zoom(fig.add_subplot(grid[2, k]), result, number, step, start, first=k == 0)
+        _zoom(fig.add_subplot(grid[2, k]), result, number, step, start)
     title = result.protocol.name or (result.protocol.source or "protocol")
     more = f"; zoomed: the first {MAX_ZOOMS} of {len(zooms)} length steps" if len(zooms) > MAX_ZOOMS else ""
     where = [] if result.model.name == "thesis" else [f"model {result.model.name}"]
@@ -49,7 +50,7 @@ def _length_steps(result) -> list[tuple[int, object, float]]:
     return found
 
 
-def _zoom(ax, result, number: int, step, start: float, first: bool) -> None:
+def _zoom(ax, result, number: int, step, start: float) -> None:
     """Tension (black) and length (grey, right axis) from just before the step to its early recovery
     (phases 1-3 of Huxley and Simmons 1971 span a few ms at 1 C; at least 5 ms or 20 step durations)."""
     lo = start - max(step.duration, 0.5)
@@ -60,11 +61,11 @@ def _zoom(ax, result, number: int, step, start: float, first: bool) -> None:
     right = ax.twinx()
     right.plot(result.t[inside], result.length[inside], "-", color="0.6", lw=0.8)
     right.tick_params(axis="y", colors="0.5", labelsize=7)
+    right.set_ylabel("length change [nm] (grey)", fontsize=7, color="0.5")
     ax.tick_params(labelsize=7)
     ax.set_xlim(lo, hi)
     ax.set_xlabel("time [ms]", fontsize=8)
-    if first:
-        ax.set_ylabel("tension / T0 (black)\nlength [nm] (grey)", fontsize=8)
+    ax.set_ylabel("tension / T0 (black)", fontsize=7)
     ax.set_title(f"step {number}: {step.amplitude:+g} nm in {step.duration:g} ms", fontsize=8)
     ax.set_ylim(*_padded(result.tension[inside] / result.T0))
 
