@@ -344,7 +344,7 @@ function drawRun(result) {
   const notes = result.runs.filter((r) => r.error).map((r) => `${r.model}: ${r.error}`);
   for (const [key, label] of RUN_PLOTS) {
     const series = result.runs.filter((r) => r[key]).map((r) => ({label: r.model, model: r.model, x: r.t, y: r[key],
-      color: colorOf(r.model), style: "thin"}));
+      color: colorOf(r.model), style: "thin", dash: modelDash(r.model)}));
     const div = document.createElement("div");
     div.id = `plot-${key}`;
     box.appendChild(div);
@@ -374,8 +374,9 @@ function fmt(v) {
 
 function drawSteady(result) {
   $("steady-caption").textContent = `Fig. ${result.figure}: ${result.caption} (${result.conditions})`;
+  const other = (s) => s.model && s.model !== state.meta.default_model;  // an overlaid model: its colour and dashes
   const series = result.series.map((s) => Object.assign({}, s,
-    {color: s.model && s.model !== state.meta.default_model ? colorOf(s.model) : (NAMED[s.color] || s.color || "#000")}));
+    {color: other(s) ? colorOf(s.model) : (NAMED[s.color] || s.color || "#000")}, other(s) ? {dash: modelDash(s.model)} : {}));
   plot($("steady-plot"), {xlabel: result.xlabel, ylabel: result.ylabel, xscale: result.xscale, series,
     width: 820, height: 380});
   $("steady-notes").innerHTML = result.notes.map((n) => `<li>${escapeHtml(n)}</li>`).join("");
@@ -428,12 +429,38 @@ $("dl-params").addEventListener("click", () => download("params_toml", state.met
 $("dl-csv").addEventListener("click", () => download("csv", "timeseries.csv", Object.assign({protocol: state.protocol}, common())));
 
 // --- plots: plain SVG ----------------------------------------------------------------------------------------
+// The step (0.5, 1, 2, 5 or 10 times a power of ten) whose number of ticks is nearest `count`: the smallest
+// step giving no more than `count` could leave two ticks on an axis (the ladder's, -14 to 2 nm: -10, -5, 0).
 function niceTicks(lo, hi, count) {
-  const span = hi - lo, raw = span / count, mag = Math.pow(10, Math.floor(Math.log10(raw)));
-  const step = [1, 2, 5, 10].map((m) => m * mag).find((s) => span / s <= count) || 10 * mag;
+  const span = hi - lo, mag = Math.pow(10, Math.floor(Math.log10(span / count)));
+  const step = [0.5, 1, 2, 5, 10].map((m) => m * mag)
+    .reduce((best, s) => (Math.abs(span / s - count) < Math.abs(span / best - count) ? s : best));
   const ticks = [];
   for (let v = Math.ceil(lo / step) * step; v <= hi + step * 1e-9; v += step) ticks.push(Math.abs(v) < step * 1e-9 ? 0 : v);
   return ticks;
+}
+
+const DASHES = {dotted: "2 3", dashed: "6 4"};
+//: one dash pattern per model, after its colour, so that overlaid models differ in more than colour
+const MODEL_DASHES = ["", "6 4", "2 3", "9 3 2 3", "4 2", "12 4", "1 3"];
+
+function dashOf(s) { return s.dash !== undefined ? s.dash : (DASHES[s.style] || ""); }
+function widthOf(s) { return s.style === "thick" ? 2 : 1.2; }
+function modelDash(model) {
+  const names = state.meta.models.map((m) => m.name);
+  return MODEL_DASHES[Math.max(0, names.indexOf(model)) % MODEL_DASHES.length];
+}
+
+// A legend's key drawn as the series is: its line (width, dashes) and its marker, not one square for all.
+function legendKey(s) {
+  const color = s.color || "#000";
+  const markers = ["dots", "squares", "crosses"].includes(s.style);
+  let key = markers && !s.dots ? "" : `<line x1="1" x2="27" y1="6" y2="6" stroke="${color}" ` +
+    `stroke-width="${widthOf(s)}" stroke-dasharray="${dashOf(s)}"/>`;
+  if (s.style === "squares") key += `<rect x="11" y="3" width="6" height="6" fill="${color}"/>`;
+  else if (s.style === "crosses") key += `<path d="M10,2L18,10M10,10L18,2" stroke="${color}" stroke-width="1.5"/>`;
+  else if (s.style === "dots" || s.dots) key += `<circle cx="14" cy="6" r="2.5" fill="${color}"/>`;
+  return `<svg class="key" width="28" height="12" viewBox="0 0 28 12" aria-hidden="true">${key}</svg>`;
 }
 
 function el(name, attrs, parent) {
@@ -492,8 +519,7 @@ function plot(container, spec) {
   const area = el("g", {"clip-path": `url(#${clip})`}, svg);
   for (const s of spec.series) {
     const color = s.color || "#000";
-    const dash = {dotted: "2 3", dashed: "6 4"}[s.style] || "";
-    const width = s.style === "thick" ? 2 : 1.2;
+    const dash = dashOf(s), width = widthOf(s);
     const points = s.x.map((x, i) => [x, s.y[i]]).filter(([x, y]) => x !== null && y !== null && (!log || x > 0));
     if (["dots", "squares", "crosses"].includes(s.style) || s.dots) {
       const g = el("g", {fill: color, stroke: color, "data-label": s.label, "data-model": s.model || ""}, area);
@@ -518,7 +544,8 @@ function plot(container, spec) {
   }
   const legend = document.createElement("div");
   legend.className = "legend hint";
-  legend.innerHTML = spec.series.map((s) => `<span style="color:${s.color || "#000"}">&#9632;</span> ${escapeHtml(s.label)}`).join(" &nbsp; ");
+  legend.innerHTML = spec.series.map((s) => `<span class="item">${legendKey(s)} ${escapeHtml(s.label)}</span>`)
+    .join(" &nbsp; ");
   container.appendChild(legend);
 }
 
