@@ -65,18 +65,8 @@ def run_sweep(args) -> int:
         from ..errors import InputError
 
         raise InputError("--workers is for the LocalCluster; a --scheduler's cluster has its own")
-    import logging
-
-    # distributed's client logs a worker's death ("Couldn't gather 1 keys, rescheduling") into the user's
-    # output, and asyncio a fetch abandoned for it (a traceback of AllExit when the client closes); the sweep
-    # survives the death, or stops with one line of its own
-    import distributed  # noqa: F401 - its loggers exist once it is imported
-
-    for name in [n for n in logging.root.manager.loggerDict if n == "distributed" or n.startswith("distributed.")]:
-        logging.getLogger(name).setLevel(logging.ERROR)
-    logging.getLogger("asyncio").setLevel(logging.CRITICAL)
     wait = {} if args.wait_for_workers is None else {"wait_for_workers": args.wait_for_workers}
-    s = run(sweep, args.out, scheduler=args.scheduler, workers=args.workers, **wait)
+    s = run(sweep, args.out, scheduler=args.scheduler, workers=args.workers, quiet_logs=True, **wait)
     ds = open_sweep(args.out)
     failed = int(np.sum(ds["error"].values != ""))
     print(f"{args.out}: {s['points']} points in {s['chunks']} chunks ({s['resumed']} already there, "

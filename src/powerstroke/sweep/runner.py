@@ -74,12 +74,14 @@ class Progress:
 
 
 def run(sweep: Sweep, store: str | Path, scheduler: str | None = None, workers: int | None = None, client=None,
-        task=run_chunk, show_progress: bool | None = None, wait_for_workers: float = WAIT_FOR_WORKERS_S) -> dict:
+        task=run_chunk, show_progress: bool | None = None, wait_for_workers: float = WAIT_FOR_WORKERS_S,
+        quiet_logs: bool = False) -> dict:
     """Compute every point of ``sweep`` not yet in ``store``; {"points", "chunks", "resumed", "computed"}.
 
     ``client``: an existing distributed.Client (else one of ``scheduler`` or a new LocalCluster);
     ``task``: the function a worker runs per chunk (tests wrap it); ``wait_for_workers``: seconds the cluster
-    may have no worker before the sweep stops (PowerstrokeError; the chunks done are kept)."""
+    may have no worker before the sweep stops (PowerstrokeError; the chunks done are kept); ``quiet_logs``:
+    distributed's and asyncio's log lines kept out of the output (the command line's choice)."""
     points = sweep_points(sweep)
     parts = chunks(points, sweep.chunk_size)
     done = st.prepare(Path(store), sweep, len(points), len(parts), create=False)  # refuses another spec's store
@@ -88,6 +90,8 @@ def run(sweep: Sweep, store: str | Path, scheduler: str | None = None, workers: 
     if not todo:  # nothing to compute: no cluster is started
         return summary
     progress = Progress(len(points), sum(len(parts[k]) for k in done), show_progress)
+    if quiet_logs:
+        _quiet_logs()
     own = client is None
     client = _client(scheduler, workers) if own else client
     try:
@@ -124,6 +128,19 @@ def run(sweep: Sweep, store: str | Path, scheduler: str | None = None, workers: 
             if cluster is not None:
                 cluster.close()
     return summary
+
+
+def _quiet_logs() -> None:
+    """distributed's client logs a worker's death ("Couldn't gather 1 keys, rescheduling") into the user's
+    output, and asyncio a fetch abandoned for it (a traceback of AllExit when the client closes): the sweep
+    survives the death, or stops with one line of its own."""
+    import logging
+
+    import distributed  # noqa: F401 - its loggers exist, with the levels of its config, once it is imported
+
+    for name in [n for n in logging.root.manager.loggerDict if n == "distributed" or n.startswith("distributed.")]:
+        logging.getLogger(name).setLevel(logging.ERROR)
+    logging.getLogger("asyncio").setLevel(logging.CRITICAL)
 
 
 def _where(scheduler) -> str:
