@@ -50,7 +50,7 @@ def executed(tmp_path_factory):
     import nbformat
     import os
 
-    out = {}
+    out, before = {}, _tracked_and_untracked()
     for path in NOTEBOOKS:
         nb = jupytext.read(path)
         nb.cells.append(nbformat.v4.new_code_cell(f"import json\nprint(json.dumps({VALUES[path.stem]}))"))
@@ -70,15 +70,15 @@ def executed(tmp_path_factory):
                     os.environ[k] = v
         assert not list(run_in.iterdir()), "nothing written into the working folder"
         last = nb.cells[-1].outputs
-        out[path.stem] = (nb, files, json.loads("".join(o.get("text", "") for o in last if o.output_type == "stream")))
+        values = json.loads("".join(o.get("text", "") for o in last if o.output_type == "stream"))
+        out[path.stem] = (nb, files, values, before, _tracked_and_untracked())
     return out
 
 
 @pytest.mark.parametrize("notebook", NOTEBOOKS, ids=lambda p: p.stem)
 def test_a_notebook_shows_its_figures_inline_and_writes_only_where_it_is_told(executed, notebook):
-    before = _tracked_and_untracked()
-    nb, files, _ = executed[notebook.stem]
-    assert _tracked_and_untracked() == before  # nothing in the checkout (notebooks/ included)
+    nb, files, _, before, after = executed[notebook.stem]
+    assert after == before  # nothing left in the checkout (notebooks/ included) by this one or those before it
     text = notebook.read_text()
     written = re.findall(r'savefig\(OUT / "([^"]+)"', text)
     assert written and all((files / name).stat().st_size > 5000 for name in written)
@@ -120,6 +120,10 @@ def test_beyond_the_thesis_computes_what_its_text_says(executed):
     work = -float(np.sum(0.5 * (tension[1:] + tension[:-1]) * np.diff(length)))
     assert v["work"] == pytest.approx(work, rel=5e-3) and v["work"] > 0
     assert v["efficiency"] == pytest.approx(v["work"] / v["energy"], rel=1e-9)  # its definition
+    # the MATMyoSim table the notebook writes is the example's, byte for byte (the notebook says so)
+    files = executed["03_beyond_the_thesis"][1]
+    example = ROOT / "examples" / "myosim" / "matmyosim_shortening.txt"
+    assert (files / "matmyosim_shortening.txt").read_bytes() == example.read_bytes()
     # the MATMyoSim table: 100 rows of -1.05 nm (dhsl, per half-sarcomere) under length control
     assert v["myosim_length"] == pytest.approx(100 * -1.05, abs=1e-9)
     # on the descending limb the longer, weaker half-sarcomeres lengthen (Gordon et al. 1966): the spread grows
