@@ -121,7 +121,8 @@ def store(tmp_path_factory):
 
     folder = tmp_path_factory.mktemp("sensitivity")
     s = load_sweep(saltelli(folder, 8, K + ATP_LOG, outputs='["T1", "T2", "final_tension"]'))
-    with Client(processes=False, n_workers=1, threads_per_worker=1, dashboard_address=None) as client:
+    with Client(processes=False, n_workers=1, threads_per_worker=1, dashboard_address=None,  # no 8787 warning
+                scheduler_kwargs={"dashboard": False, "dashboard_address": "127.0.0.1:0"}) as client:
         summary = runner.run(s, folder / "store", client=client)
     assert summary["points"] == 32
     return folder / "store"
