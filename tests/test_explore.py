@@ -134,9 +134,23 @@ def test_a_body_shorter_than_announced_is_answered(server, monkeypatch):
     with socket.create_connection((host, port), timeout=30) as sock:
         sock.sendall(head + b'{"kind": "run"}')
         sock.shutdown(socket.SHUT_WR)  # the client is done: 15 of 100 bytes
-        data = sock.recv(65536)
+        data = b""
+        while chunk := sock.recv(65536):  # to the server's close: the head and the body may come apart
+            data += chunk
     assert data.startswith(b"HTTP/1.0 400") and b"ended after 15 of 100 bytes" in data, data
     assert _request(server, "/api/meta")[0] == 200
+
+
+def test_a_failure_in_the_handler_itself_is_a_500_with_one_line(server, monkeypatch, capsys):
+    from powerstroke.explore import api as explore_api
+
+    def broken(request, kinds):
+        raise ZeroDivisionError("a bug\nsecond line")
+
+    monkeypatch.setattr(explore_api, "check_request", broken)
+    status, answer = _raw(server, b'{"kind": "run"}')
+    assert (status, answer) == (500, {"error": "powerstroke: internal error: ZeroDivisionError: a bug"})
+    assert "explore: POST /api/job failed: powerstroke: internal error: ZeroDivisionError: a bug" in capsys.readouterr().err
 
 
 def test_the_body_size_limit_holds(server):
