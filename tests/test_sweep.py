@@ -293,7 +293,7 @@ def test_the_only_worker_of_a_local_cluster_killed_is_restarted_and_its_chunk_ru
 @contextmanager
 def dask_processes(tmp_path: Path, n_workers: int):
     """A ``dask scheduler`` and ``n_workers`` ``dask worker`` processes, on 127.0.0.1 with random ports, without
-    nannies (a killed worker stays dead); (scheduler address, worker processes)."""
+    nannies (a killed worker stays dead); (scheduler address, worker processes, a function starting n more)."""
     from distributed import Client
 
     file = tmp_path / "scheduler.json"
@@ -308,13 +308,19 @@ def dask_processes(tmp_path: Path, n_workers: int):
             time.sleep(0.05)
         time.sleep(0.05)  # the file is written whole: read it after its last write
         address = json.loads(file.read_text())["address"]
-        workers = [subprocess.Popen([*dask, "worker", address, "--nthreads", "1", "--no-nanny", "--no-dashboard",
+        workers = []
+
+        def start_workers(n: int) -> None:
+            new = [subprocess.Popen([*dask, "worker", address, "--nthreads", "1", "--no-nanny", "--no-dashboard",
                                      "--host", "127.0.0.1", "--death-timeout", "60"], stdout=logs, stderr=logs)
-                   for _ in range(n_workers)]
-        procs += workers
-        with Client(address, timeout="30s") as c:
-            c.wait_for_workers(n_workers, timeout=60)
-        yield address, workers
+                   for _ in range(n)]
+            workers.extend(new)
+            procs.extend(new)
+            with Client(address, timeout="30s") as c:
+                c.wait_for_workers(sum(w.poll() is None for w in workers), timeout=60)
+
+        start_workers(n_workers)
+        yield address, workers, start_workers
     finally:
         for proc in reversed(procs):  # only the processes started here, by their handles
             if proc.poll() is None:
@@ -355,7 +361,7 @@ def killed_reference(client, tmp_path_factory):
 def test_a_separate_worker_killed_mid_sweep_costs_its_chunk_and_the_other_finishes(killed_reference, tmp_path):
     path, reference = killed_reference
     store = tmp_path / "store"
-    with dask_processes(tmp_path, 2) as (address, workers):
+    with dask_processes(tmp_path, 2) as (address, workers, _):
         proc = _sweep_on(address, path, store)
         at_kill = _kill_when_written(proc, store, workers[0])
         out, err = proc.communicate(timeout=300)
@@ -366,28 +372,29 @@ def test_a_separate_worker_killed_mid_sweep_costs_its_chunk_and_the_other_finish
     assert _same_by_point(store, reference)  # bit-identical: the engine is deterministic
 
 
-def test_with_no_worker_left_the_sweep_stops_in_one_line_and_a_rerun_completes_it(client, killed_reference,
-                                                                                  tmp_path):
+def test_with_no_worker_left_the_sweep_stops_in_one_line_and_a_rerun_completes_it(killed_reference, tmp_path):
     path, reference = killed_reference
     store = tmp_path / "store"
-    with dask_processes(tmp_path, 1) as (address, workers):
+    with dask_processes(tmp_path, 1) as (address, workers, start_workers):
         proc = _sweep_on(address, path, store, "--wait-for-workers", "2")
         at_kill = _kill_when_written(proc, store, workers[0])
         started = time.monotonic()
         out, err = proc.communicate(timeout=120)
         waited = time.monotonic() - started
-    written = _written(store)
-    assert 10 <= at_kill <= written < 120, "the kill landed mid-sweep"
-    assert proc.returncode == 2 and "Traceback" not in err, err[-2000:]
-    line = err.strip().splitlines()[-1]
-    assert line == (f"powerstroke: error: the cluster at {address} has had no worker for 2 s; {written} of 120 "
-                    f"chunks are in {store}: rerun the same command to resume"), err
-    assert waited < 30  # 2 s with no worker, then it stopped (the scheduler checked twice a second)
-    assert not list(store.glob(".tmp-*"))
-    summary = runner.run(load_sweep(path), store, client=client)  # the rerun, on another cluster
-    assert (summary["resumed"], summary["computed"]) == (written, 120 - written)
+        written = _written(store)
+        assert 10 <= at_kill <= written < 120, "the kill landed mid-sweep"
+        assert proc.returncode == 2 and "Traceback" not in err, err[-2000:]
+        assert err.strip() == (f"powerstroke: error: the cluster at {address} has had no worker for 2 s; {written} "
+                               f"of 120 chunks are in {store}: rerun the same command to resume"), err
+        assert waited < 30  # 2 s with no worker, then it stopped (the scheduler asked twice a second)
+        assert not list(store.glob(".tmp-*"))
+        start_workers(1)  # a worker again: the user's rerun of the same command resumes
+        rerun = _sweep_on(address, path, store, "--wait-for-workers", "2")
+        out, err = rerun.communicate(timeout=300)
+    assert rerun.returncode == 0 and "Traceback" not in err, err[-2000:]
+    assert f"120 points in 120 chunks ({written} already there, {120 - written} computed)" in out, out
     exactly_once(store, 120)
-    assert _same_by_point(store, reference)
+    assert _same_by_point(store, reference)  # the numbers of the uninterrupted run
 
 
 def _same_by_point(a: Path, b: Path) -> bool:
