@@ -180,8 +180,9 @@ def test_reproduce_progress_lines_and_a_figure_without_checks(tmp_path, capsys):
     assert main(["reproduce", "--out", str(tmp_path / "a"), "--figure", "4.7"]) == 0
     captured = capsys.readouterr()
     assert captured.err == ""
-    assert "predictions and data: 0 pass, 0 fail, 0 known failures, 0 known failures now pass" in captured.out
-    assert "(not counted as reproduced): 0 pass, 0 fail, 0 known failures" in captured.out
+    for name in ("thesis-printed", "thesis-reidentified"):  # every check is evaluated on both sets
+        assert (f"{name}, thesis: predictions and data 0 pass, 0 fail, 0 known failures, 0 known failures now pass; "
+                "identities and fitted (not counted) 0 hold, 0 fail, 0 known failures") in captured.out
     assert main(["reproduce", "--out", str(tmp_path / "b"), "--figure", "4.7", "--progress"]) == 0
     assert capsys.readouterr().err.splitlines() == ["[0/1] Fig. 4.7", "[1/1] checks"]
 

@@ -47,6 +47,9 @@ def test_delta_d_is_the_identified_value():
     assert THESIS.delta_d == pytest.approx(identify_delta_d(THESIS), abs=half_unit("4.37"))
 
 
+@pytest.mark.xfail(strict=True, reason="the known failure of Fig. 4.8's checks (validation/checks.py): with c_r0 "
+                   "known to 0.33 % the fitted F and G of Eqs. 4.43-4.44 depart from the cycle's by more than the "
+                   "rounding of the printed numbers (8.5 % and 4.3 %); the two energy rates, by up to 7.8 % at 0.71 V_m")
 def test_energy_rate_matches_eq_4_35_in_shortening():
     """Eq. 4.26 (cycle) and Eq. 4.35 (e N_s G) are the same rate where G = 1/T_am_s (Sec. 4.4): over all
     shortening, to the rounding of the printed numbers behind the cycle and the fitted rates (as Fig. 4.8's checks)."""

@@ -19,7 +19,7 @@ QUANTITY_PATTERN = r"^\s*[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?\s*[^\s\d.+-].*$"
 _MODEL = {"type": "string", "description": "the model run uses unless --model is given ('powerstroke models' "
                                           "lists them)"}
 _TEXT = {"name": {"type": "string", "description": "a name for the protocol"},
-         "floor_reading": {"enum": list(FLOOR_READINGS), "default": "slack",
+         "floor_reading": {"enum": list(FLOOR_READINGS), "default": "slack", "examples": ["slack"],
                            "description": "the reading of the tension floor under length control: "
                                           + "; ".join(f"{k!r}: {v}" for k, v in FLOOR_READINGS.items())},
          "model": _MODEL,

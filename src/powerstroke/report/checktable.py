@@ -75,14 +75,14 @@ def tally(rows: list[dict], set_name: str, kinds) -> dict[str, int]:
 NOT_COUNTED = ("identity", "fitted")
 
 
-def summary_lines(rows: list[dict]) -> list[str]:
-    """The counts, per parameter set, thesis rows and rows beyond the thesis apart: what the CLI prints last and
-    the report's summary says."""
+def summary_lines(rows: list[dict], set_names=None) -> list[str]:
+    """The counts, per parameter set (``set_names``, else the rows'), thesis rows and rows beyond the thesis apart:
+    what the CLI prints last and the report's summary says. The thesis's line is there even with no rows."""
     lines = []
-    for name in rows[0]["sets"] if rows else ():
+    for name in set_names or (rows[0]["sets"] if rows else ()):
         for where, part in (("thesis", [r for r in rows if not r["section"]]),
                             ("beyond the thesis", [r for r in rows if r["section"]])):
-            if not part:
+            if not part and where != "thesis":
                 continue
             r, n = tally(part, name, REPRODUCING), tally(part, name, NOT_COUNTED)
             lines.append(f"{name}, {where}: predictions and data {r['pass']} pass, {r['fail']} fail, {r['known']} "

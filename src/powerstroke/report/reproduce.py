@@ -40,7 +40,7 @@ class Reproduction:
 
     def summary(self) -> list[str]:
         """The counts per set, thesis and beyond apart (checktable.summary_lines)."""
-        return summary_lines(list(self.rows))
+        return summary_lines(list(self.rows), list(self.results))
 
     def failed(self) -> bool:
         """Did a check that should pass fail, under any set?"""
