@@ -26,7 +26,10 @@ SPECS: tuple[P, ...] = (
     # --- force-velocity, Thelen 2003 Eqs. 6-7 ---
     P("Af", "0.25", "", f"{THELEN} Eq. 7 and {OPENSIM}; Hill 1938's a/P0 = b/V_m", (0.01, 10),
       "curvature of the shortening branch: Hill's a/P0 = b/V_m"),
-    P("Flen", "1.8", "", f"{OPENSIM}; frog yield 1.6-1.8 T0 (Katz 1939; Granzier et al. 1989)", (1.05, 5),
+    P("Flen", "1.8", "", "OpenSim's Thelen2003Muscle default before 4.x (OpenSim 4.6 constructs 1.4, its source "
+      "commented 'was 1.8'); kept, not OpenSim 4.6's 1.4, for the frog fibre these half-sarcomeres describe: its "
+      "yield at 1.6-1.8 T0 (Katz 1939; Granzier et al. 1989, the data the thesis's lengthening was fitted to)",
+      (1.05, 5),
       "tension plateau of the lengthening branch [T0 at a = 1]"),
     P("fv_extrap", "0.95", "", f"{OPENSIM} (fv_linear_extrap_threshold)", (0.5, 0.999),
       "share of the plateau a Flen above which the inverse force-velocity is extrapolated linearly"),
