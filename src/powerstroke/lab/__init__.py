@@ -1,0 +1,1 @@
+"""Lab experiments (issue 27)."""
