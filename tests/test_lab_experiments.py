@@ -1,0 +1,59 @@
+"""The lab experiments on models, each against what is known independently of the program's output (issue 27)."""
+
+import numpy as np
+import pytest
+
+import powerstroke as ps
+from powerstroke.errors import InputError
+from powerstroke.lab import analysis as la
+from powerstroke.lab import ktr
+from powerstroke.models.base import ModelCannot
+from powerstroke.protocols.schema import Activate, Protocol
+
+
+def huxley_rise(b):
+    """Huxley 1957's isometric rise from n = 0 (docs/models/huxley1957.md): 1 - 2 (1 - e^-b (1 + b)) / b^2."""
+    b = np.asarray(b, float)
+    safe = np.where(b > 1e-6, b, 1.0)
+    return np.where(b > 1e-6, 1 - 2 * (1 - np.exp(-safe) * (1 + safe)) / safe ** 2, b / 3)
+
+
+def test_huxley1957_redevelopment_from_zero_bridges_is_the_closed_form():
+    # Where the closed form applies: redevelopment at fixed length from no attached bridge (activation from rest).
+    # (After k_tr's unloaded slack Huxley's bridges are not all detached, so there it does not.)
+    r = ps.simulate(Protocol(steps=(Activate(duration=300.0),)), model="huxley1957")
+    v = r.params.values()
+    b = (v["f1"] + v["g1"]) * r.t
+    # 1e-3 T0: the isometric-rise target the model's default x grid was sized for (docs/models/huxley1957.md,
+    # "Resolution": 3 bins per h misses it at 1.3e-3 T0)
+    assert np.max(np.abs(r.tension / r.T0 - huxley_rise(b))) < 1e-3
+    # and the k_tr fitter reads the same single-exponential rate from the model as from the closed form: the
+    # closed form is not an exponential, so this compares fits, within the 1e-3 T0 the curves differ by (0.5 %)
+    fit_model = la.fit_redevelopment(r.t, r.tension / r.T0)["k_tr [1/s]"]
+    fit_closed = la.fit_redevelopment(r.t, huxley_rise(b))["k_tr [1/s]"]
+    assert fit_model == pytest.approx(fit_closed, rel=5e-3)
+
+
+def test_ktr_on_the_thesis_model_returns_to_the_isometric_tension():
+    o = ktr.run("thesis")
+    a = o.analysis
+    # the fibre is re-stretched to its starting length: the same steady isometric state (1 % of T0: the fit's
+    # plateau against the state the fibre had before the release, both at 1 degC, pCa 4.5)
+    assert a["fit"]["plateau"] == pytest.approx(a["tension_before_release [T0]"], abs=0.01)
+    assert a["redevelops_from_below"]
+    assert a["tension_at_fit_start [T0]"] < 0.3  # the slack detached most bridges: redevelopment from low tension
+    assert a["fit"]["k_tr [1/s]"] > 0
+
+
+def test_ktr_refuses_a_release_too_small_to_slacken():
+    with pytest.raises(InputError, match=r"^--release 5 nm .* does not slacken the thesis fibre"):
+        ktr.run("thesis", release_nm=5.0)
+    with pytest.raises(InputError, match=r"^--release 15 nm does not keep the thesis fibre slack"):
+        ktr.run("thesis", release_nm=15.0)
+    with pytest.raises(InputError, match=r"^--release-ms 0.01 ms: moves 60 nm"):
+        ktr.run("thesis", release_ms=0.01)
+
+
+def test_ktr_says_why_a_model_cannot():
+    with pytest.raises(ModelCannot, match="hs1971"):
+        ktr.run("hs1971")
