@@ -57,3 +57,28 @@ def test_ktr_refuses_a_release_too_small_to_slacken():
 def test_ktr_says_why_a_model_cannot():
     with pytest.raises(ModelCannot, match="hs1971"):
         ktr.run("hs1971")
+
+
+def test_force_pca_is_chapter_4s_steady_state_and_its_hill_fit():
+    from powerstroke.lab import force_pca
+
+    o = force_pca.run("thesis", pca_min=4.5, pca_max=7.0, points=12)
+    pca, tension_pN = o.rows[:, 0], o.rows[:, 2]
+    steady = np.array([float(ps.steady_state(np.array([0.0]), pca=p).tension[0]) for p in pca])
+    # the dynamic runs (1000 ms from rest) against chapter 4's algebraic steady state: the slow tail of the
+    # activation leaves 1e-4 of T0 (measured 7e-5); 2e-4 T0 = 0.09 pN
+    assert np.max(np.abs(tension_pN - steady)) < 2e-4 * ps.THESIS.T0
+    curve = o.analysis["curves"][0]
+    direct = la.fit_hill_pca(pca, steady / steady.max())
+    # the Hill fit of the experiment is the Hill fit of the steady state (to the 2e-4 above, in pCa50 and n)
+    assert curve["pCa50"] == pytest.approx(direct["pCa50"], abs=2e-4)
+    assert curve["n_H"] == pytest.approx(direct["n_H"], rel=2e-4)
+
+
+def test_force_pca_refuses_what_the_models_cannot():
+    from powerstroke.lab import force_pca
+
+    with pytest.raises(InputError, match=r"^--pca-max 15: outside the models' pCa range \[0, 14\]"):
+        force_pca.run("thesis", pca_max=15.0)
+    with pytest.raises(ModelCannot, match="the hill model does not respond to pca"):
+        force_pca.run("hill")
