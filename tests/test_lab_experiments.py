@@ -55,8 +55,8 @@ def test_ktr_refuses_a_release_too_small_to_slacken():
 
 
 def test_ktr_says_why_a_model_cannot():
-    with pytest.raises(ModelCannot, match="hs1971"):
-        ktr.run("hs1971")
+    with pytest.raises(ModelCannot, match="the thesis_series model follows every length command .* no load control"):
+        ktr.run("thesis_series")
 
 
 def test_force_pca_is_chapter_4s_steady_state_and_its_hill_fit():
@@ -82,3 +82,21 @@ def test_force_pca_refuses_what_the_models_cannot():
         force_pca.run("thesis", pca_max=15.0)
     with pytest.raises(ModelCannot, match="the hill model does not respond to pca"):
         force_pca.run("hill")
+
+
+def test_power_load_on_the_hill_model_is_its_hyperbola():
+    import math
+
+    from powerstroke.lab import power_load
+
+    o = power_load.run("hill")
+    a = o.analysis
+    # fully activated, the hill model shortens on Hill's hyperbola with a/P0 = b/V_m = Af = 0.25 and V_m = 2.1 um/s
+    # (docs/models/hill.md, "shortening"): the optimum load is sqrt(0.25^2 + 0.25) - 0.25 = 0.309 T0 (dP/dv = 0)
+    # and the maximum power p_opt v(p_opt), v = b (1 - p)/(p + a), b = 0.25 x 2.1 um/s
+    p_opt = math.sqrt(0.3125) - 0.25
+    # 1e-4: the velocities are read from 50 ms of each clamp, the model's activation settled (measured 1e-7)
+    assert a["a_over_P0"] == pytest.approx(0.25, abs=1e-4)
+    assert a["hill_optimum_load [T0]"] == pytest.approx(p_opt, abs=1e-4)
+    assert a["hill_max_power [T0*um/s]"] == pytest.approx(p_opt * 0.25 * 2.1 * (1 - p_opt) / (p_opt + 0.25), rel=1e-4)
+    assert a["hill_V_max [um/s]"] == pytest.approx(2.1, rel=1e-4)

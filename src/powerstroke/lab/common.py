@@ -64,3 +64,16 @@ def new_figure(rows: int = 1, cols: int = 1, size=(6.4, 4.6)):
     fig = Figure(figsize=(size[0] * cols, size[1] * rows))
     axes = fig.subplots(rows, cols, squeeze=False)
     return fig, axes
+
+
+def start_step(model, duration_ms: float):
+    """The protocol's first step: an activation from rest where the model has one, else a hold (a model whose calcium
+    follows stimuli starts at rest at the bath's pCa and activates under it, thesis_twitch; a model without an
+    activation from rest starts in its isometric state, hs1971)."""
+    from ..models.base import Model
+    from ..protocols.schema import Activate, Hold
+
+    m = get_model(model)
+    if m.stimulated or type(m).rest_state is Model.rest_state:
+        return Hold(duration=duration_ms)
+    return Activate(duration=duration_ms)

@@ -13,9 +13,9 @@ from __future__ import annotations
 import numpy as np
 
 from ..models import get_model
-from ..protocols.schema import PCA_BOUNDS, Activate, Hold, Protocol
+from ..protocols.schema import PCA_BOUNDS, Protocol
 from . import analysis
-from .common import Outcome, needs_condition, new_figure, refuse
+from .common import Outcome, needs_condition, new_figure, refuse, start_step
 
 NAME = "force-pca"
 SARCOMERE_RANGE_UM = (0.5, 5.0)  #: the Protocol's bounds of sarcomere_length
@@ -52,7 +52,7 @@ def run(model="thesis", params=None, **options) -> Outcome:
         needs_condition(m, "sarcomere_length_um", "force-pca at chosen sarcomere lengths")
     pca = np.linspace(o["pca_min"], o["pca_max"], int(o["points"]))
     grid_pca, grid_sl = (a.ravel() for a in np.meshgrid(pca, sls, indexing="xy"))
-    step = Hold(duration=o["activate_ms"]) if m.stimulated else Activate(duration=o["activate_ms"])
+    step = start_step(m, o["activate_ms"])
     vary = {"pca": grid_pca}
     if len(set(sls)) > 1 or sls != (2.1,):
         vary["sarcomere_length_um"] = grid_sl

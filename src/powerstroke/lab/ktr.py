@@ -20,9 +20,9 @@ from ..errors import InputError
 from ..models import get_model
 from ..models.base import ModelCannot
 from ..protocols.limits import MAX_SPEED_NM_MS, MAX_TRACE_LENGTH_NM
-from ..protocols.schema import Activate, Hold, LoadClamp, Protocol, Ramp
+from ..protocols.schema import Hold, LoadClamp, Protocol, Ramp
 from . import analysis
-from .common import Outcome, new_figure, refuse
+from .common import Outcome, new_figure, refuse, start_step
 
 NAME = "ktr"
 DEFAULTS = {"release_nm": 60.0, "release_ms": 0.5, "slack_ms": 20.0, "restretch_ms": 0.5, "redevelop_ms": 600.0,
@@ -51,16 +51,16 @@ def check_options(release_nm, release_ms, slack_ms, restretch_ms, redevelop_ms, 
         refuse("--exponentials", exponentials, "give 1 or 2")
 
 
-def protocol(release_nm, release_ms, slack_ms, restretch_ms, redevelop_ms, activate_ms, *, unloaded=False,
+def protocol(release_nm, release_ms, slack_ms, restretch_ms, redevelop_ms, activate_ms, *, model="thesis", unloaded=False,
              shortened_nm=None, **conditions) -> Protocol:
     """The k_tr protocol (internal units: nm, ms); ``unloaded``: the slack period as a zero-load clamp, re-stretched
     by ``shortened_nm``."""
     if unloaded:
         back = shortened_nm if shortened_nm is not None else release_nm
-        steps = (Activate(duration=activate_ms), LoadClamp(load=0.0, ramp=0.0, duration=slack_ms),
+        steps = (start_step(model, activate_ms), LoadClamp(load=0.0, ramp=0.0, duration=slack_ms),
                  Ramp(velocity=back / restretch_ms, duration=restretch_ms), Hold(duration=redevelop_ms))
     else:
-        steps = (Activate(duration=activate_ms), Ramp(velocity=-release_nm / release_ms, duration=release_ms),
+        steps = (start_step(model, activate_ms), Ramp(velocity=-release_nm / release_ms, duration=release_ms),
                  Hold(duration=slack_ms), Ramp(velocity=release_nm / restretch_ms, duration=restretch_ms),
                  Hold(duration=redevelop_ms))
     return Protocol(steps=steps, name="k_tr", **conditions)
@@ -82,12 +82,11 @@ def run(model="thesis", params=None, *, conditions=None, **options) -> Outcome:
     exponentials = o.pop("exponentials")
     if "length" not in m.controls:
         raise ModelCannot(f"k_tr: the {m.name} model cannot follow length control")
-    # does the model go slack under length control? a short run of the release and the slack period tells
-    head = Protocol(steps=protocol(**o, **conditions).steps[:3], **conditions)
-    pre = simulate(head, params, model=m)
-    gap = pre.length - pre.commanded_length
     notes = []
-    if has_slack(m):
+    if has_slack(m):  # a short run of the release and the slack period: does the fibre go, and stay, slack?
+        head = Protocol(steps=protocol(**o, model=m, **conditions).steps[:3], **conditions)
+        pre = simulate(head, params, model=m)
+        gap = pre.length - pre.commanded_length
         if not np.any(gap > SLACK_MARGIN_NM):
             raise InputError(f"--release {o['release_nm']:g} nm in {o['release_ms']:g} ms does not slacken the {m.name} "
                              f"fibre (its tension never reaches the floor); give a larger or faster --release")
@@ -97,18 +96,18 @@ def run(model="thesis", params=None, *, conditions=None, **options) -> Outcome:
             raise InputError(f"--release {o['release_nm']:g} nm does not keep the {m.name} fibre slack for --slack-ms "
                              f"{o['slack_ms']:g} ms: it takes up its slack {caught[0] - t_release_end:.3g} ms after the "
                              f"release; give a larger --release or a shorter --slack-ms")
-        prot, mode = protocol(**o, **conditions), "length release to slack (the model's tension floor, Sec. 5.2)"
+        prot, mode = protocol(**o, model=m, **conditions), "length release to slack (the model's tension floor, Sec. 5.2)"
     else:
         if "load" not in m.controls:
             raise ModelCannot(f"k_tr: the {m.name} model follows every length command (no slack state) and cannot "
                               f"be left unloaded (no load control)")
-        pre = simulate(Protocol(steps=protocol(**o, unloaded=True, **conditions).steps[:2], **conditions), params,
+        pre = simulate(Protocol(steps=protocol(**o, model=m, unloaded=True, **conditions).steps[:2], **conditions), params,
                        model=m)
         shortened = -float(pre.length[-1])
         if shortened <= 0 or shortened / o["restretch_ms"] > MAX_SPEED_NM_MS or shortened > MAX_TRACE_LENGTH_NM:
             raise ModelCannot(f"k_tr: unloaded for {o['slack_ms']:g} ms the {m.name} fibre shortens {shortened:.3g} nm, "
                               f"which a re-stretch in --restretch-ms {o['restretch_ms']:g} ms cannot take back")
-        prot = protocol(**o, unloaded=True, shortened_nm=shortened, **conditions)
+        prot = protocol(**o, model=m, unloaded=True, shortened_nm=shortened, **conditions)
         mode = (f"zero-load clamp for the slack period (the model follows every length command, no slack state); "
                 f"it shortened {shortened:.4g} nm, taken back by the re-stretch")
         notes.append(f"{m.name}: {mode}; --release is not used")
