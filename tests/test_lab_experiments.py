@@ -55,7 +55,7 @@ def test_ktr_refuses_a_release_too_small_to_slacken():
 
 
 def test_ktr_says_why_a_model_cannot():
-    with pytest.raises(ModelCannot, match="the thesis_series model follows every length command .* \(no load control\)"):
+    with pytest.raises(ModelCannot, match=r"the thesis_series model follows every length command .* \(no load control\)"):
         ktr.run("thesis_series")
 
 
