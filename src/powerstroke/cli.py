@@ -11,6 +11,7 @@ from .errors import InputError, PowerstrokeError
 from .compare.command import add_compare_parser, run_compare
 from .export.command import add_export_parser, run_export
 from .fitting.command import add_fit_parser, run_fit
+from .lab.command import add_experiment_parser, run_experiment_command
 from .sweep.command import add_sweep_parser, run_sweep
 from .sweep.sensitivity import add_sensitivity_parser, run_sensitivity
 from .parameters import THESIS
@@ -138,6 +139,7 @@ def build_parser() -> argparse.ArgumentParser:
     add_sweep_parser(sub)
     add_sensitivity_parser(sub)
     add_export_parser(sub, _quantity)
+    add_experiment_parser(sub, _quantity)
     explore = sub.add_parser("explore", help="a local web page: build protocols, move parameters, overlay models")
     explore.add_argument("--port", type=int, default=8050, metavar="N", help="port (default 8050; 0: any free port)")
     explore.add_argument("--host", default="127.0.0.1", metavar="ADDRESS",
@@ -399,7 +401,7 @@ def main(argv: list[str] | None = None) -> int:
         commands = {"steady": _run_steady, "run": _run_protocol, "steps": _run_steps, "reproduce": _run_reproduce,
                     "params": _run_params, "fit": run_fit, "models": _run_models, "compare": run_compare,
                     "sweep": run_sweep, "sensitivity": run_sensitivity, "export-opensim": run_export,
-                    "explore": _run_explore}
+                    "explore": _run_explore, "experiment": run_experiment_command}
         return commands[args.command](args)
     except PowerstrokeError as err:
         print(f"powerstroke: error: {err}", file=sys.stderr)
