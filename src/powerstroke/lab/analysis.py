@@ -13,10 +13,14 @@ from ..errors import NumericalError
 
 def _curve_fit(f, x, y, p0, bounds=(-np.inf, np.inf)):
     """scipy's least squares with the one-line error of a fit that fails; (parameters, standard errors, rms)."""
-    from scipy.optimize import curve_fit
+    import warnings
 
-    try:
-        p, cov = curve_fit(f, x, y, p0=p0, bounds=bounds, maxfev=20000)
+    from scipy.optimize import OptimizeWarning, curve_fit
+
+    try:  # a poorly determined parameter shows as an infinite SE (NaN here), not as a warning on the user's screen
+        with warnings.catch_warnings(), np.errstate(over="ignore", invalid="ignore"):
+            warnings.simplefilter("ignore", OptimizeWarning)
+            p, cov = curve_fit(f, x, y, p0=p0, bounds=bounds, maxfev=20000)
     except (RuntimeError, ValueError) as err:
         raise NumericalError(f"the fit did not converge ({str(err).splitlines()[0]})") from None
     residual = y - f(x, *p)
@@ -47,12 +51,13 @@ def fit_redevelopment(t, tension, exponentials: int = 1) -> dict:
     crossed = np.nonzero(y - y[0] >= (1 - math.exp(-1)) * span)[0] if span > 0 else []
     rate0 = 1.0 / max(t[crossed[0]], t[1]) if len(crossed) else 1.0 / max(t[-1], 1e-9)
     if exponentials == 1:
-        p, se, rms = _curve_fit(one_exponential, t, y, (plateau, span, rate0))
+        p, se, rms = _curve_fit(one_exponential, t, y, (plateau, span, rate0), bounds=([-np.inf, -np.inf, 0.0], np.inf))
         return {"k_tr [1/s]": p[2] * 1e3, "k_tr_se [1/s]": se[2] * 1e3, "amplitude": p[1], "amplitude_se": se[1],
                 "plateau": p[0], "plateau_se": se[0], "rms_residual": rms}
     if exponentials != 2:
         raise ValueError(f"exponentials must be 1 or 2, got {exponentials}")
-    p, se, rms = _curve_fit(two_exponentials, t, y, (plateau, 0.7 * span, 2 * rate0, 0.3 * span, 0.3 * rate0))
+    p, se, rms = _curve_fit(two_exponentials, t, y, (plateau, 0.7 * span, 2 * rate0, 0.3 * span, 0.3 * rate0),
+                            bounds=([-np.inf, -np.inf, 0.0, -np.inf, 0.0], np.inf))  # rates >= 0: decays, not growths
     fast, slow = sorted([(p[2], p[1], se[2], se[1]), (p[4], p[3], se[4], se[3])], reverse=True)
     return {"k1 [1/s]": fast[0] * 1e3, "k1_se [1/s]": fast[2] * 1e3, "a1": fast[1], "a1_se": fast[3],
             "k2 [1/s]": slow[0] * 1e3, "k2_se [1/s]": slow[2] * 1e3, "a2": slow[1], "a2_se": slow[3],

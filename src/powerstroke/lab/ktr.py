@@ -29,6 +29,8 @@ DEFAULTS = {"release_nm": 60.0, "release_ms": 0.5, "slack_ms": 20.0, "restretch_
             "activate_ms": 400.0, "exponentials": 1}
 #: [nm] of command left between fibre and command at the end of the slack period for it to count as still slack
 SLACK_MARGIN_NM = 1e-6
+#: [T0] a change after the re-stretch smaller than this is no redevelopment (its fitted rate is noise)
+NO_REDEVELOPMENT_T0 = 1e-3
 
 
 def check_options(release_nm, release_ms, slack_ms, restretch_ms, redevelop_ms, activate_ms, exponentials) -> None:
@@ -125,7 +127,10 @@ def run(model="thesis", params=None, *, conditions=None, **options) -> Outcome:
               "slack": mode, "fit_start_ms": float(t_after[start]), "tension_before_release [T0]": float(
                   T[np.searchsorted(r.t, o["activate_ms"]) - 1]),
               "tension_at_fit_start [T0]": float(T_after[start]), "redevelops_from_below": redevelops, "fit": fit}
-    if not redevelops:
+    if abs(T_after[-1] - T_after[start]) < NO_REDEVELOPMENT_T0:
+        notes.append(f"{m.name}: the tension after the re-stretch is within {NO_REDEVELOPMENT_T0:g} T0 of its plateau: "
+                     f"there is no redevelopment, and the fitted rate means nothing")
+    elif not redevelops:
         notes.append(f"{m.name}: after the re-stretch the tension is above its plateau and decays: the fit is of that "
                      f"decay, not a redevelopment")
     columns = ["time [ms]", "length [nm]", "commanded_length [nm]", "tension [T0]", "fit [T0]"]

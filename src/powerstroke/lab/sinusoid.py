@@ -81,10 +81,13 @@ def run(model="thesis", params=None, **options) -> Outcome:
         e = analysis.complex_modulus(r.t[window], r.length[window], r.tension[window] / r.T0, f)
         per.append({"frequency [Hz]": f, "elastic [T0/nm]": e["elastic"], "viscous [T0/nm]": e["viscous"],
                     "magnitude [T0/nm]": e["magnitude"], "phase [deg]": e["phase [deg]"],
-                    "length_amplitude [nm]": e["length_amplitude"]})
-        rows.append([f, e["elastic"], e["viscous"], e["magnitude"], e["phase [deg]"], e["length_amplitude"]])
+                    "length_amplitude [nm]": e["length_amplitude"],
+                    # the mean tension the sinusoid rides on: a nonlinear model may drift away from the isometric state
+                    "mean_tension [T0]": float(np.mean(r.tension[window]) / r.T0)})
+        rows.append([f, e["elastic"], e["viscous"], e["magnitude"], e["phase [deg]"], e["length_amplitude"],
+                     per[-1]["mean_tension [T0]"]])
     columns = ["frequency [Hz]", "elastic [T0/nm]", "viscous [T0/nm]", "magnitude [T0/nm]", "phase [deg]",
-               "length_amplitude [nm]"]
+               "length_amplitude [nm]", "mean_tension [T0]"]
     rows = np.array(rows)
     result = {"model": m.name, "protocol": o, "modulus_unit": "T0 per nm of half-sarcomere length", "frequencies": per}
 
