@@ -100,3 +100,19 @@ def test_power_load_on_the_hill_model_is_its_hyperbola():
     assert a["hill_optimum_load [T0]"] == pytest.approx(p_opt, abs=1e-4)
     assert a["hill_max_power [T0*um/s]"] == pytest.approx(p_opt * 0.25 * 2.1 * (1 - p_opt) / (p_opt + 0.25), rel=1e-4)
     assert a["hill_V_max [um/s]"] == pytest.approx(2.1, rel=1e-4)
+
+
+@pytest.mark.parametrize("step_nm", [-3.0, -1.0, 1.0])
+def test_hs1971_linear_process_recovers_at_k_plus_plus_k_minus(step_nm):
+    # At fixed length after a step HS1971's kinetics have constant coefficients: the tension relaxes as one
+    # exponential at r = k+ + k- at the new extension (models/hs1971/equations.py recovery_rate, from the Boltzmann
+    # ratio and a strain-free k-). The k_tr fitter must return it.
+    from powerstroke.models.hs1971.equations import recovery_rate
+    from powerstroke.protocols.schema import Hold, LengthStep
+
+    r = ps.simulate(Protocol(steps=(Hold(duration=10.0), LengthStep(amplitude=step_nm, duration=0.01, recovery=20.0))),
+                    model="hs1971")
+    after = r.t >= 10.01
+    fit = la.fit_redevelopment(r.t[after], r.tension[after] / r.T0)
+    # 1e-6 relative: the integrator's rtol 1e-8 on an exact exponential (measured 4e-9)
+    assert fit["k_tr [1/s]"] == pytest.approx(recovery_rate(step_nm, r.constants) * 1e3, rel=1e-6)
