@@ -116,3 +116,19 @@ def test_hs1971_linear_process_recovers_at_k_plus_plus_k_minus(step_nm):
     fit = la.fit_redevelopment(r.t[after], r.tension[after] / r.T0)
     # 1e-6 relative: the integrator's rtol 1e-8 on an exact exponential (measured 4e-9)
     assert fit["k_tr [1/s]"] == pytest.approx(recovery_rate(step_nm, r.constants) * 1e3, rel=1e-6)
+
+
+def test_huxley1957_isometric_stiffness_is_its_attached_bridges():
+    # Huxley 1957 from rest: n = a (1 - exp(-(f1 + g1) t x / h)) on [0, h], so the stiffness over the tension at
+    # full activation, (k/l) int n dx / ((k/l) a h^2 / 2), is (2/h) (1 - (1 - e^-b)/b) with b = (f1 + g1) t
+    from powerstroke.lab import stiffness
+
+    from powerstroke.models import get_model
+
+    o = stiffness.run("huxley1957", velocities=[0.0])
+    v = get_model("huxley1957").parameters.values()
+    b = (v["f1"] + v["g1"]) * 500.0  # 400 ms activation + 100 ms hold before the steps
+    expected = 2 / v["h"] * (1 - (1 - np.exp(-b)) / b)
+    # 1 %: bridges attach and detach during the 0.05 ms steps (rates up to f1 + g1 = 0.053/ms: 0.3 %), and the
+    # x grid's 1e-3 (measured 0.6 %)
+    assert o.rows[0, 3] == pytest.approx(expected, rel=0.01)

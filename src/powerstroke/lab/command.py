@@ -17,12 +17,14 @@ _APPLIES = {
     "release": (("ktr",), "release_nm"), "release_ms": (("ktr",), "release_ms"), "slack_ms": (("ktr",), "slack_ms"),
     "restretch_ms": (("ktr",), "restretch_ms"), "redevelop_ms": (("ktr",), "redevelop_ms"),
     "exponentials": (("ktr",), "exponentials"), "pca": (("ktr",), None),
-    "activate_ms": (("ktr", "force-pca", "power-load", "sinusoid"), "activate_ms"),
+    "activate_ms": (("ktr", "force-pca", "power-load", "sinusoid", "stiffness"), "activate_ms"),
     "pca_min": (("force-pca",), "pca_min"), "pca_max": (("force-pca",), "pca_max"), "points": (("force-pca",), "points"),
     "sarcomere_length": (("force-pca",), "sarcomere_lengths"), "with_ktr": (("force-pca",), "with_ktr"),
     "loads": (("power-load",), "loads"), "clamp_ms": (("power-load",), "clamp_ms"), "mass": (("power-load",), "mass"),
     "read_fraction": (("power-load",), "read_fraction"),
-    "frequencies": (("sinusoid",), "frequencies"), "amplitude": (("sinusoid",), "amplitude_nm"),
+    "frequencies": (("sinusoid",), "frequencies"), "amplitude": (("sinusoid", "stiffness"), "amplitude_nm"),
+    "velocities": (("stiffness",), "velocities"), "step_ms": (("stiffness",), "step_ms"),
+    "ramp_ms": (("stiffness",), "ramp_ms"),
     "cycles": (("sinusoid",), "cycles"), "settle_ms": (("sinusoid",), "settle_ms"), "dt_ms": (("sinusoid",), "dt_ms"),
 }
 
@@ -31,7 +33,7 @@ def add_experiment_parser(subparsers, quantity) -> argparse.ArgumentParser:
     from ..parameters.overrides import add_parameter_options
 
     p = subparsers.add_parser("experiment", help="a lab experiment (k_tr, force-pCa, power-load, sinusoidal "
-                              "analysis) on one or more models: data CSV, analysis JSON, figure")
+                              "analysis, stiffness) on one or more models: data CSV, analysis JSON, figure")
     p.add_argument("name", choices=list(EXPERIMENTS), metavar="NAME", help=f"one of {', '.join(EXPERIMENTS)}")
     p.add_argument("--model", nargs="+", default=["thesis"], metavar="M",
                    help="models to run (default thesis; 'all': every model, those that cannot say why)")
@@ -63,10 +65,16 @@ def add_experiment_parser(subparsers, quantity) -> argparse.ArgumentParser:
     g = p.add_argument_group("sinusoid")
     g.add_argument("--frequencies", type=quantity("Hz"), nargs="+", metavar="HZ",
                    help="frequencies (default 10 from 1 Hz to 1 kHz, log-spaced)")
-    g.add_argument("--amplitude", type=quantity("nm"), metavar="NM", help="length amplitude per half-sarcomere (default 0.5 nm)")
+    g.add_argument("--amplitude", type=quantity("nm"), metavar="NM",
+                   help="length amplitude per half-sarcomere (sinusoid: default 0.5 nm; stiffness: the steps, 0.2 nm)")
     g.add_argument("--cycles", type=int, metavar="N", help="periods analysed, after --settle-ms (default 4)")
     g.add_argument("--settle-ms", type=quantity("ms"), metavar="MS", help="sinusoid before the analysed periods (default 200 ms)")
     g.add_argument("--dt-ms", type=ms, metavar="MS", help="the length trace's finest row spacing (default 0.01 ms)")
+    g = p.add_argument_group("stiffness")
+    g.add_argument("--velocities", type=quantity("um/s"), nargs="+", metavar="V",
+                   help="velocities, 0 or shortening (negative), um/s per half-sarcomere (default 0 to -0.75 V_m)")
+    g.add_argument("--step-ms", type=ms, metavar="MS", help="duration of each small step (default 0.05 ms)")
+    g.add_argument("--ramp-ms", type=ms, metavar="MS", help="shortening before the steps (default 100 ms)")
     add_parameter_options(p)
     return p
 
@@ -93,6 +101,7 @@ def options_for(name: str, args) -> tuple[dict, dict]:
 
 def run_experiment_command(args) -> int:
     from ..models import get_model, registry
+    from ..errors import PowerstrokeError
     from ..models.base import ModelCannot
     from ..output import Outputs
     from ..parameters.overrides import parameters_from_args
@@ -114,10 +123,10 @@ def run_experiment_command(args) -> int:
         params = parameters_from_args(args, m.parameters) if len(models) == 1 else None
         try:
             outcomes.append(module.run(m, params, **options))
-        except ModelCannot as err:
+        except PowerstrokeError as err:  # with several models, one that cannot (or fails) is said, the rest go on
             if len(models) == 1:
                 raise
-            cannot[m.name] = str(err)
+            cannot[m.name] = str(err) if isinstance(err, ModelCannot) else f"failed: {err}"
     if not outcomes:
         raise ModelCannot(f"{args.name}: no model given can run it ({'; '.join(cannot.values())})")
     from ..analysis.table import write_csv
@@ -156,6 +165,9 @@ def headline(name: str, a: dict) -> str:
     if name == "power-load":
         return (f"optimum load {a['hill_optimum_load [T0]']:.3f} T0 (measured {a['measured_optimum_load [T0]']:.3g}), "
                 f"max power {a['hill_max_power [T0*um/s]']:.4g} T0 um/s, a/P0 {a['a_over_P0']:.3f}")
+    if name == "stiffness":
+        return ", ".join(f"{x['velocity [V_m]']:.2g} V_m: {x['stiffness [T0/nm]']:.3g} T0/nm at {x['force [T0]']:.3g} T0"
+                         for x in a["points"])
     if name == "sinusoid":
         f = a["frequencies"]
         return ", ".join(f"{x['frequency [Hz]']:g} Hz: {x['elastic [T0/nm]']:.3g}{x['viscous [T0/nm]']:+.3g}i"
