@@ -132,3 +132,12 @@ def test_huxley1957_isometric_stiffness_is_its_attached_bridges():
     # 1 %: bridges attach and detach during the 0.05 ms steps (rates up to f1 + g1 = 0.053/ms: 0.3 %), and the
     # x grid's 1e-3 (measured 0.6 %)
     assert o.rows[0, 3] == pytest.approx(expected, rel=0.01)
+
+
+def test_history_dependence_is_nil_in_a_model_without_history():
+    # the hill model's force is a function of its present length, velocity and activation only: after any ramp and
+    # a 500 ms hold it is the isometric force at the final length (its activation settled, 1e-6)
+    from powerstroke.lab import history
+
+    o = history.run("hill")
+    assert np.max(np.abs(o.rows[:, 4])) < 1e-6

@@ -17,7 +17,7 @@ _APPLIES = {
     "release": (("ktr",), "release_nm"), "release_ms": (("ktr",), "release_ms"), "slack_ms": (("ktr",), "slack_ms"),
     "restretch_ms": (("ktr",), "restretch_ms"), "redevelop_ms": (("ktr",), "redevelop_ms"),
     "exponentials": (("ktr",), "exponentials"), "pca": (("ktr",), None),
-    "activate_ms": (("ktr", "force-pca", "power-load", "sinusoid", "stiffness"), "activate_ms"),
+    "activate_ms": (("ktr", "force-pca", "power-load", "sinusoid", "stiffness", "history"), "activate_ms"),
     "pca_min": (("force-pca",), "pca_min"), "pca_max": (("force-pca",), "pca_max"), "points": (("force-pca",), "points"),
     "sarcomere_length": (("force-pca",), "sarcomere_lengths"), "with_ktr": (("force-pca",), "with_ktr"),
     "loads": (("power-load",), "loads"), "clamp_ms": (("power-load",), "clamp_ms"), "mass": (("power-load",), "mass"),
@@ -25,6 +25,8 @@ _APPLIES = {
     "frequencies": (("sinusoid",), "frequencies"), "amplitude": (("sinusoid", "stiffness"), "amplitude_nm"),
     "velocities": (("stiffness",), "velocities"), "step_ms": (("stiffness",), "step_ms"),
     "ramp_ms": (("stiffness",), "ramp_ms"),
+    "amplitudes": (("history",), "amplitudes"), "speeds": (("history",), "speeds"), "hold_ms": (("history",), "hold_ms"),
+    "read_ms": (("history",), "read_ms"),
     "cycles": (("sinusoid",), "cycles"), "settle_ms": (("sinusoid",), "settle_ms"), "dt_ms": (("sinusoid",), "dt_ms"),
 }
 
@@ -33,7 +35,7 @@ def add_experiment_parser(subparsers, quantity) -> argparse.ArgumentParser:
     from ..parameters.overrides import add_parameter_options
 
     p = subparsers.add_parser("experiment", help="a lab experiment (k_tr, force-pCa, power-load, sinusoidal "
-                              "analysis, stiffness) on one or more models: data CSV, analysis JSON, figure")
+                              "analysis, stiffness, history) on one or more models: data CSV, analysis JSON, figure")
     p.add_argument("name", choices=list(EXPERIMENTS), metavar="NAME", help=f"one of {', '.join(EXPERIMENTS)}")
     p.add_argument("--model", nargs="+", default=["thesis"], metavar="M",
                    help="models to run (default thesis; 'all': every model, those that cannot say why)")
@@ -75,6 +77,12 @@ def add_experiment_parser(subparsers, quantity) -> argparse.ArgumentParser:
                    help="velocities, 0 or shortening (negative), um/s per half-sarcomere (default 0 to -0.75 V_m)")
     g.add_argument("--step-ms", type=ms, metavar="MS", help="duration of each small step (default 0.05 ms)")
     g.add_argument("--ramp-ms", type=ms, metavar="MS", help="shortening before the steps (default 100 ms)")
+    g = p.add_argument_group("history")
+    g.add_argument("--amplitudes", type=quantity("nm"), nargs="+", metavar="NM",
+                   help="length changes, + = stretch (default -20 -10 10 20 nm per half-sarcomere)")
+    g.add_argument("--speeds", type=quantity("um/s"), nargs="+", metavar="V", help="ramp speeds (default 0.5 2 um/s)")
+    g.add_argument("--hold-ms", type=ms, metavar="MS", help="isometric hold after the ramp (default 500 ms)")
+    g.add_argument("--read-ms", type=ms, metavar="MS", help="the force is the mean over the hold's last MS (default 50 ms)")
     add_parameter_options(p)
     return p
 
@@ -167,6 +175,9 @@ def headline(name: str, a: dict) -> str:
                 f"max power {a['hill_max_power [T0*um/s]']:.4g} T0 um/s, a/P0 {a['a_over_P0']:.3f}")
     if name == "stiffness":
         return ", ".join(f"{x['velocity [V_m]']:.2g} V_m: {x['stiffness [T0/nm]']:.3g} T0/nm at {x['force [T0]']:.3g} T0"
+                         for x in a["points"])
+    if name == "history":
+        return ", ".join(f"{x['amplitude [nm]']:+g} nm at {x['speed [um/s]']:g} um/s: {100 * x['enhancement [1]']:+.2f} %"
                          for x in a["points"])
     if name == "sinusoid":
         f = a["frequencies"]

@@ -46,7 +46,7 @@ def run(model="thesis", params=None, **options) -> Outcome:
     p = m.parameters if params is None else params
     o = {**DEFAULTS, **options}
     if o["velocities"] is None:
-        o["velocities"] = tuple(-f * m.velocity_scale(p) for f in FRACTIONS)
+        o["velocities"] = tuple(-f * m.velocity_scale(p) + 0.0 for f in FRACTIONS)  # + 0.0: no "-0" isometric
     o["velocities"] = tuple(sorted((float(v) for v in o["velocities"]), reverse=True))
     check_options(**o)
     if "length" not in m.controls:
