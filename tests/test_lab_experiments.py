@@ -141,3 +141,29 @@ def test_history_dependence_is_nil_in_a_model_without_history():
 
     o = history.run("hill")
     assert np.max(np.abs(o.rows[:, 4])) < 1e-6
+
+
+def test_calcium_trace_settles_on_chapter_4s_force_pca(tmp_path):
+    # bath pCa 7 -> 5.8 at 10 ms, held 1500 ms: thesis_twitch's tension settles on the thesis's steady force-pCa
+    # (Eq. 4.12 through chapter 4's steady state, computed algebraically here)
+    from powerstroke.lab import calcium
+
+    csv_file = tmp_path / "pca.csv"
+    csv_file.write_text("time [ms],pCa\n0,7.0\n10,5.8\n")
+    o = calcium.run("thesis_twitch", pca_file=csv_file, tail_ms=1500.0)
+    level = o.analysis["levels"][-1]
+    steady = float(ps.steady_state(np.array([0.0]), pca=5.8).tension[0]) / ps.THESIS.T0
+    # 1e-3 T0: troponin's kinetics and the bridges' slow rise leave less than this after 1.5 s (docs/models/
+    # thesis_twitch.md: the tension settles on Fig. 4.3's relation at each level)
+    assert level["tension_at_end [T0]"] == pytest.approx(steady, abs=1e-3)
+
+
+def test_calcium_refuses_a_model_of_constant_calcium_and_a_bad_file(tmp_path):
+    from powerstroke.lab import calcium
+
+    bad = tmp_path / "bad.csv"
+    bad.write_text("time [ms],pCa\n0,7.0\n5,20\n")
+    with pytest.raises(InputError, match=r"line 3: pCa 20 is outside the models' range \[0, 14\]"):
+        calcium.run("thesis_twitch", pca_file=bad)
+    with pytest.raises(ModelCannot, match="the thesis model has constant calcium"):
+        calcium.run("thesis", pca_file=bad)

@@ -1,6 +1,7 @@
 """The experiments a muscle lab runs (issue 27), one module each: k_tr (ktr.py), force-pCa (force_pca.py),
 power-load (power_load.py), sinusoidal analysis (sinusoid.py), stiffness during
-shortening (stiffness.py), history dependence (history.py). Each has ``run(model, params, **options)``, which
+shortening (stiffness.py), history dependence (history.py), calcium over time
+(calcium.py). Each has ``run(model, params, **options)``, which
 returns an ``Outcome`` (common.py): the data table (units in its headers), the analysis (JSON-ready) and a figure;
 a model that cannot do an experiment raises ``ModelCannot`` with its reason. Their analyses (analysis.py) are
 tested against closed forms (tests/test_lab_analysis.py). ``powerstroke experiment NAME`` runs them (command.py).
@@ -12,7 +13,7 @@ from importlib import import_module
 
 #: experiment name -> its module (imported when run: ``powerstroke --help`` imports none)
 EXPERIMENTS = {"ktr": "ktr", "force-pca": "force_pca", "power-load": "power_load", "sinusoid": "sinusoid",
-               "stiffness": "stiffness", "history": "history"}
+               "stiffness": "stiffness", "history": "history", "calcium": "calcium"}
 
 
 def experiment(name: str):

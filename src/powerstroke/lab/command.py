@@ -27,6 +27,7 @@ _APPLIES = {
     "ramp_ms": (("stiffness",), "ramp_ms"),
     "amplitudes": (("history",), "amplitudes"), "speeds": (("history",), "speeds"), "hold_ms": (("history",), "hold_ms"),
     "read_ms": (("history",), "read_ms"),
+    "pca_file": (("calcium",), "pca_file"), "tail_ms": (("calcium",), "tail_ms"), "steady_ms": (("calcium",), "steady_ms"),
     "cycles": (("sinusoid",), "cycles"), "settle_ms": (("sinusoid",), "settle_ms"), "dt_ms": (("sinusoid",), "dt_ms"),
 }
 
@@ -35,10 +36,11 @@ def add_experiment_parser(subparsers, quantity) -> argparse.ArgumentParser:
     from ..parameters.overrides import add_parameter_options
 
     p = subparsers.add_parser("experiment", help="a lab experiment (k_tr, force-pCa, power-load, sinusoidal "
-                              "analysis, stiffness, history) on one or more models: data CSV, analysis JSON, figure")
+                              "analysis, stiffness, history, calcium) on one or more models: data CSV, analysis JSON, figure")
     p.add_argument("name", choices=list(EXPERIMENTS), metavar="NAME", help=f"one of {', '.join(EXPERIMENTS)}")
-    p.add_argument("--model", nargs="+", default=["thesis"], metavar="M",
-                   help="models to run (default thesis; 'all': every model, those that cannot say why)")
+    p.add_argument("--model", nargs="+", default=None, metavar="M",
+                   help="models to run (default thesis; calcium: thesis_twitch; 'all': every model, those that cannot "
+                   "say why)")
     p.add_argument("--out", type=Path, required=True, metavar="DIR", help="folder for NAME_MODEL.csv/.json/.png")
     ms = quantity("ms")
     g = p.add_argument_group("k_tr")
@@ -83,6 +85,12 @@ def add_experiment_parser(subparsers, quantity) -> argparse.ArgumentParser:
     g.add_argument("--speeds", type=quantity("um/s"), nargs="+", metavar="V", help="ramp speeds (default 0.5 2 um/s)")
     g.add_argument("--hold-ms", type=ms, metavar="MS", help="isometric hold after the ramp (default 500 ms)")
     g.add_argument("--read-ms", type=ms, metavar="MS", help="the force is the mean over the hold's last MS (default 50 ms)")
+    g = p.add_argument_group("calcium")
+    g.add_argument("--pca-file", type=Path, metavar="FILE",
+                   help="a CSV of 'time [ms]' and 'pCa' (bath changes), or a MATMyoSim/FiberSim protocol table")
+    g.add_argument("--tail-ms", type=ms, metavar="MS", help="run past the last change (default 500 ms)")
+    g.add_argument("--steady-ms", type=ms, metavar="MS",
+                   help="constant-calcium runs giving each level's steady tension (default 1500 ms)")
     add_parameter_options(p)
     return p
 
@@ -117,7 +125,8 @@ def run_experiment_command(args) -> int:
     from .common import json_ready
 
     module = experiment(args.name)
-    names = list(registry()) if args.model == ["all"] else args.model
+    given = args.model or [getattr(module, "DEFAULT_MODEL", "thesis")]
+    names = list(registry()) if given == ["all"] else given
     if len(set(names)) != len(names):
         raise InputError("--model: name each model once")
     models = [get_model(n) for n in names]
@@ -179,6 +188,10 @@ def headline(name: str, a: dict) -> str:
     if name == "history":
         return ", ".join(f"{x['amplitude [nm]']:+g} nm at {x['speed [um/s]']:g} um/s: {100 * x['enhancement [1]']:+.2f} %"
                          for x in a["points"])
+    if name == "calcium":
+        return (f"peak {a['peak_tension [T0]']:.4g} T0 at {a['time_of_peak [ms]']:.5g} ms; at each level's end "
+                + ", ".join(f"pCa {x['pCa']:g}: {x['tension_at_end [T0]']:.3g} (steady {x['steady_tension [T0]']:.3g})"
+                            for x in a["levels"][:6]) + (" ..." if len(a["levels"]) > 6 else "") + " T0")
     if name == "sinusoid":
         f = a["frequencies"]
         return ", ".join(f"{x['frequency [Hz]']:g} Hz: {x['elastic [T0/nm]']:.3g}{x['viscous [T0/nm]']:+.3g}i"
