@@ -167,3 +167,26 @@ def test_calcium_refuses_a_model_of_constant_calcium_and_a_bad_file(tmp_path):
         calcium.run("thesis_twitch", pca_file=bad)
     with pytest.raises(ModelCannot, match="the thesis model has constant calcium"):
         calcium.run("thesis", pca_file=bad)
+
+
+def test_sinusoid_on_hs1971_is_its_linear_process():
+    # HS1971 linearised about the isometric state is one exponential process of rate r = k+ + k- between the
+    # instantaneous modulus E_inf (T1's slope, 1/y_T) and the equilibrium one E_0 (T2's slope at 0): the complex
+    # modulus of such a process is E* = E_inf - (E_inf - E_0) r / (r + i w)
+    import math
+
+    from powerstroke.lab import sinusoid
+    from powerstroke.models.hs1971.equations import recovery_rate, t1_instant, t2_closed_form
+    from powerstroke.protocols.schema import Hold
+
+    c = ps.simulate(Protocol(steps=(Hold(duration=1.0),)), model="hs1971").constants
+    e_inf = (t1_instant(1e-4, c) - t1_instant(-1e-4, c)) / 2e-4
+    e_0 = (t2_closed_form(1e-4, c) - t2_closed_form(-1e-4, c)) / 2e-4
+    rate = recovery_rate(0.0, c)
+    o = sinusoid.run("hs1971", frequencies=(10.0, 100.0, 300.0, 1000.0), amplitude_nm=0.05, activate_ms=10.0)
+    for f, elastic, viscous in o.rows[:, :3]:
+        w = 2 * math.pi * f * 1e-3  # [rad/ms]
+        expected = e_inf - (e_inf - e_0) * rate / (rate + 1j * w)
+        # 2e-3 of E_inf: the process's nonlinearity at 0.05 nm (exp(-beta s) of the rates) is what is left
+        # (measured 1.4e-4 T0/nm at most, 6e-4 of E_inf)
+        assert abs(complex(elastic, viscous) - expected) < 2e-3 * e_inf, f
