@@ -1,6 +1,7 @@
 """Benchmark of the lab experiments (issue 27): a 12-point force-pCa curve with k_tr at each pCa for the thesis model
 (one simulate_many batch for the steady tensions, one simulate per k_tr), warm (the engine compiled or loaded and
-each experiment run once first); then one k_tr, a 10-load power-load curve and a 10-frequency sinusoidal analysis.
+each experiment run once first); then one k_tr, a 10-load power-load curve, a 10-frequency sinusoidal analysis,
+stiffness at 6 velocities and history dependence at 8 ramps.
 The issue's target: the force-pCa curve with k_tr in under 1 s warm on this machine.
 
     python benchmarks/bench_experiments.py [--repeat N]
@@ -32,7 +33,9 @@ def main() -> None:
              ("force-pCa, 12 points", lambda: lab.run("force-pca", "thesis", points=12)),
              ("k_tr, one", lambda: lab.run("ktr", "thesis")),
              ("power-load, 10 loads", lambda: lab.run("power-load", "thesis")),
-             ("sinusoid, 10 frequencies 1 Hz-1 kHz", lambda: lab.run("sinusoid", "thesis"))]
+             ("sinusoid, 10 frequencies 1 Hz-1 kHz", lambda: lab.run("sinusoid", "thesis")),
+             ("stiffness, 6 velocities", lambda: lab.run("stiffness", "thesis")),
+             ("history, 4 amplitudes x 2 speeds", lambda: lab.run("history", "thesis"))]
     for label, fn in cases:
         fn()  # warm: compiled engine loaded, imports done
         print(f"thesis, {label}: {timed(fn, repeat):.3f} s (best of {repeat}, warm)")
