@@ -70,7 +70,12 @@ def run(model="thesis", params=None, **options) -> Outcome:
             try:
                 k = ktr.run(m, params, conditions={"pca": float(p), "sarcomere_length_um": float(sl)},
                             **(o["ktr_options"] or {}))
-                ktr_rate[i] = k.analysis["fit"]["k_tr [1/s]"]
+                a = k.analysis
+                if abs(a["fit"]["plateau"] - a["tension_at_fit_start [T0]"]) < ktr.NO_REDEVELOPMENT_T0:
+                    notes.append(f"k_tr at pCa {p:.3g}, {sl:g} um: no redevelopment (the tension changes by less "
+                                 f"than {ktr.NO_REDEVELOPMENT_T0:g} T0 after the re-stretch); left blank")
+                else:
+                    ktr_rate[i] = a["fit"]["k_tr [1/s]"]
             except Exception as err:  # one pCa's k_tr refused (too weak to slacken, a fit that fails): said, not fatal
                 from ..errors import PowerstrokeError
 
