@@ -17,6 +17,7 @@ import pytest
 
 from powerstroke import simulate_many
 from powerstroke.errors import OutsideModelError, PowerstrokeError
+from powerstroke.errors import OutsideModelError
 from powerstroke.models import get_model
 from powerstroke.protocols.schema import Activate, Hold, LengthStep, LoadClamp, Protocol, Ramp
 from powerstroke.simulation import batch, simulate
@@ -51,11 +52,17 @@ def _close(a, b, tolerance):
 def _assert_as_simulate(b, protocol, vary, model="thesis"):
     """Every reading of every run within ISSUE_ACCURACY of simulate's for that run, read by the model's own
     length_step_features (T1, T2 relative to the tension just before the step, as powerstroke steps), and
-    within ROUNDING of it; the run's last sample (every observable, length and velocity) as simulate's."""
+    within ROUNDING of it; the run's last sample (every observable, length and velocity) as simulate's. A run that
+    simulate refuses outside the model's domain (OutsideModelError, issue 22) carries simulate's one line."""
     m = get_model(model)
     for i in range(len(b)):
         pr, values = _one(protocol, i, vary)
-        r = simulate(pr, m.parameters.replace(**values) if values else None, model=model)
+        try:
+            r = simulate(pr, m.parameters.replace(**values) if values else None, model=model)
+        except OutsideModelError as err:
+            assert b.error[i] == f"OutsideModelError: {err}"
+            assert np.isnan(b.final_tension[i])
+            continue
         steps = [s for s in r.segments if s.quintic is not None]
         for q, s in enumerate(steps):
             before = float(np.interp(s.t0, r.t, r.tension))
@@ -79,6 +86,16 @@ def test_every_run_reads_as_simulate_reads_it(model):
     b = simulate_many(TWO_STEPS, vary=AMPLITUDES, model=model)
     assert b.T1.shape == (4, 2) and b.final["length"].shape == (4,)
     _assert_as_simulate(b, TWO_STEPS, AMPLITUDES, model)
+
+
+def test_a_run_outside_the_models_domain_is_refused_as_simulate_refuses_it():
+    """A +1000 um/s ramp for 1 ms after a length step stretches the sarcomere from 3.6 um past filament overlap
+    (3.6 + 2 x 1.0 um > 3.65 um: from the protocol alone) for every amplitude; the batch records simulate's error."""
+    protocol = Protocol(steps=(Hold(1.0), LengthStep(-4.0, 0.2, 5.0), Ramp(1000.0, 1.0)), sarcomere_length_um=3.6)
+    vary = {"steps[2].amplitude": np.array([-4.0, 2.0])}
+    b = simulate_many(protocol, vary=vary)
+    assert all(e.startswith("OutsideModelError: step[3] ramp: the sarcomere length reached") for e in b.error)
+    _assert_as_simulate(b, protocol, vary)
 
 
 def test_parameters_and_conditions_reach_each_run():

@@ -324,14 +324,15 @@ def test_the_myosim_passive_stretch_release_demo_never_goes_beyond_its_command(f
 # --- a mid-protocol activate keeps the length (issue 22: it reset it to 0) --------------------------------------
 @pytest.mark.parametrize("model", ["thesis", "zahalak1981", "huxley1957", "hill"])
 def test_an_activate_after_a_step_activates_the_fibre_where_it_is(model):
-    """activate, a -4 nm step, activate, a +1 um/s ramp for 5 ms: the command is -4 + 5 = +1 nm (from the protocol);
-    the second activate holds the fibre at -4 nm (it jumped to 0 before)."""
-    protocol = Protocol(steps=(Activate(50.0), LengthStep(-4.0, 0.2, 10.0), Activate(50.0), Ramp(1.0, 5.0)))
+    """activate, a -2 nm step, activate, a +1 um/s ramp for 5 ms: the command is -2 + 5 = +3 nm (from the protocol);
+    the second activate holds the fibre at -2 nm (it jumped to 0 before; -2 nm: hill's series element goes slack,
+    outside its domain, after a -4 nm step)."""
+    protocol = Protocol(steps=(Activate(50.0), LengthStep(-2.0, 0.2, 10.0), Activate(50.0), Ramp(1.0, 5.0)))
     r = simulate(protocol, model=model)
     second = (r.t >= 60.2) & (r.t <= 110.2)
-    assert np.allclose(r.length[second], -4.0, atol=LENGTH_TOL_NM)
-    assert np.allclose(r.commanded_length[second], -4.0, atol=LENGTH_TOL_NM)
-    assert r.length[-1] == pytest.approx(1.0, abs=LENGTH_TOL_NM)
+    assert np.allclose(r.length[second], -2.0, atol=LENGTH_TOL_NM)
+    assert np.allclose(r.commanded_length[second], -2.0, atol=LENGTH_TOL_NM)
+    assert r.length[-1] == pytest.approx(3.0, abs=LENGTH_TOL_NM)
     if model == "thesis":
         assert_length_control_holds(protocol, r)
 

@@ -145,15 +145,16 @@ def load_clamp(load: float, duration_ms: float, muscle_length_mm: float, ramp_ms
     half_sarcomeres = muscle_length_mm * 1e6 / HALF_SARCOMERE_NM  # at the 2.1 um optimum
     protocol = Protocol(steps=(Hold(hold_ms), LoadClamp(load, ramp_ms, duration_ms, mass, viscosity, half_sarcomeres)),
                         name=f"load {load:g} T0", temperature_C=params.temperature_ref)
-    return simulate(protocol, params)
+    return simulate(protocol, params, fixed_overlap=True)  # Sec. 5.3.2's clamps slide at the protocol's overlap
 
 
 @lru_cache(maxsize=CACHE_SIZE)
 def isovelocity(velocity_um_s: float, duration_ms: float, params: ParameterSet = THESIS,
                 tension_floor: float = 0.01) -> SimulationResult:
     """An isovelocity ramp from the isometric tetanus."""
+    # a steady-state device (up to 1.5 s of sliding): at the protocol's overlap throughout, as Sec. 4.5's states
     return simulate(Protocol(steps=(Ramp(velocity_um_s, duration_ms),), tension_floor=tension_floor,
-                             temperature_C=params.temperature_ref), params)
+                             temperature_C=params.temperature_ref), params, fixed_overlap=True)
 
 
 ACTIVATION_ONSET_MS = 1e-3  #: activate step before a ramp: negligible against any rise time (ms)
@@ -172,7 +173,8 @@ def activation(duration_ms: float, velocity_um_s: float = 0.0, temperature_C: fl
     _check_temperature(temperature)
     steps = ((Activate(duration_ms),) if velocity_um_s == 0.0 else
              (Activate(ACTIVATION_ONSET_MS), Ramp(velocity_um_s, duration_ms - ACTIVATION_ONSET_MS)))
-    return simulate(Protocol(steps=steps, temperature_C=temperature), params)
+    # Sec. 5.2's rise during a ramp (up to 0.5 V_m for hundreds of ms): at the protocol's overlap, as isovelocity
+    return simulate(Protocol(steps=steps, temperature_C=temperature), params, fixed_overlap=True)
 
 
 def tetanus(duration_ms: float, params: ParameterSet = THESIS) -> SimulationResult:

@@ -83,8 +83,9 @@ TAU_MAX = max(relaxation_ms(1.0 + 1e-12), relaxation_ms(1.0))
 @pytest.mark.parametrize("speed", [0.9, 0.5, 0.2, 0.05])
 def test_steady_shortening_is_hills_hyperbola(speed):
     """After 25 of the loop's slowest time constants the transient is e^-25 of its start: the tension is
-    Hill's at that speed to the integrator's accuracy."""
-    r = run(Ramp(-speed * V_m, 25 * TAU_MAX))
+    Hill's at that speed to the integrator's accuracy. A steady-state device (0.9 V_m slides 860 nm per
+    half-sarcomere): read at the protocol's overlap throughout (fixed_overlap), as Hill's relation is."""
+    r = simulate(Protocol(steps=(Ramp(-speed * V_m, 25 * TAU_MAX),)), model="hill", fixed_overlap=True)
     assert r.tension[-1] / T0 == pytest.approx(hill_tension(speed), abs=RUN_TOL)
     assert MODEL.steady_force_velocity([-speed * V_m])["tension"][0] == pytest.approx(hill_tension(speed), rel=1e-12)
 
@@ -95,7 +96,7 @@ def test_steady_lengthening_is_thelens_branch(speed):
     from scipy.optimize import brentq
 
     f = brentq(lambda x: lengthening_speed(x) - speed, 1.0, P.fv_extrap * Flen)
-    r = run(Ramp(speed * V_m, 25 * TAU_MAX))
+    r = simulate(Protocol(steps=(Ramp(speed * V_m, 25 * TAU_MAX),)), model="hill", fixed_overlap=True)  # as above
     assert r.tension[-1] / T0 == pytest.approx(f, abs=RUN_TOL)
     assert MODEL.steady_force_velocity([speed * V_m])["tension"][0] == pytest.approx(f, rel=1e-10)
 

@@ -136,8 +136,9 @@ def test_activation_from_rest_reaches_the_steady_state():
 @pytest.mark.parametrize("velocity", [-1.2, -0.3, 0.4])
 def test_ramp_reaches_the_steady_force_velocity(velocity):
     """A constant-velocity ramp ends at the steady state of Model.steady_force_velocity (18 relaxation times
-    TAU_MAX, leaving e^-18 of the isometric start; tolerance 1e-4 T0)."""
-    r = simulate(Protocol(steps=(Ramp(velocity=velocity, duration=18 * TAU_MAX),)), model=MODEL)
+    TAU_MAX, leaving e^-18 of the isometric start; tolerance 1e-4 T0). A steady-state device: at -1.2 nm/ms it slides
+    1.2 um per half-sarcomere, read at the protocol's overlap throughout (fixed_overlap), as the steady state is."""
+    r = simulate(Protocol(steps=(Ramp(velocity=velocity, duration=18 * TAU_MAX),)), model=MODEL, fixed_overlap=True)
     steady = MODEL.steady_force_velocity([velocity])["tension"][0]
     assert r.tension[-1] / r.T0 == pytest.approx(steady, abs=1e-4)
 

@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..data import fhs_feature, load_reference
-from ..errors import PowerstrokeError
+from ..errors import OutsideModelError, PowerstrokeError
 from ..models.base import ModelCannot
 from . import references as ref
 
@@ -168,7 +168,10 @@ def length_steps(model, params) -> Outcome:
 
     T1, T2, phase2 = [], [], []
     for a in LADDER_NM:
-        d = step(a)
+        try:
+            d = step(a)
+        except OutsideModelError:  # a step beyond the model's declared domain (Model.domain): that point, NaN
+            d = {"T1": math.nan, "T2": math.nan, "phase2_duration": math.nan}
         T1.append(d["T1"])
         T2.append(d["T2"])
         phase2.append(d["phase2_duration"])

@@ -267,4 +267,5 @@ def _name_non_finite(rows: np.ndarray) -> None:
     finite = np.isfinite(rows[[_ROWS.index(name) for name in _FINITE]])
     if not finite.all():
         name = _FINITE[int(np.flatnonzero(~finite.all(axis=1))[0])]
-        raise NumericalError(f"steady state produced a non-finite {name}; please report this with the inputs")
+        raise NumericalError(f"steady state produced a non-finite {name}: the parameters or conditions take the rates "
+                             f"beyond floating point (see 'powerstroke params' for each one's bounds)")

@@ -19,7 +19,7 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from ..errors import InputError, NumericalError
+from ..errors import InputError, NumericalError, OutsideModelError
 from ..parameters import ParameterSet
 
 LENGTH, LOAD = "length", "load"  #: the controls a protocol can apply
@@ -34,6 +34,39 @@ def _condition_defaults() -> dict:
 
     defaults = Protocol(steps=())
     return {key: getattr(defaults, key) for key in CONDITIONS}
+
+
+@lru_cache(maxsize=1)
+def filament_overlap_um() -> tuple[float, float]:
+    """[um] the sarcomere lengths between which thick and thin filaments overlap: the zeros of Gordon, Huxley &
+    Julian's (1966) length-tension diagram (data/gordon1966_corners.csv: 1.27 and 3.65 um; thesis Sec. 4.5.1)."""
+    from ..data import load_reference
+
+    rows = load_reference("gordon1966_corners.csv")
+    lengths = [float(r["sarcomere_length_um"]) for r in rows]
+    return min(lengths), max(lengths)
+
+
+@dataclass(frozen=True)
+class Domain:
+    """Where a model's equations describe the fibre, beyond which a run ends with OutsideModelError (one line naming
+    what left, where, and what is allowed; ``Model.check_domain``). Every model: the sarcomere length within
+    filament overlap (``filament_overlap_um``), where bridges have sites to bind. Each model, as its source
+    describes it: the external tension [T0] and the half-sarcomere's length change from the run's start [nm]."""
+
+    tension_T0: tuple[float, float] = (-float("inf"), float("inf"))
+    tension_reason: str = ""
+    excursion_nm: tuple[float, float] = (-float("inf"), float("inf"))
+    excursion_reason: str = ""
+
+
+#: Huxley 1957's bridges, as the source describes them: at least -1 T0 (every bridge attached in the isometric state
+#: pushed back as far as it pulled; further, x < 0 is g2's fast detachment, not a force the model was built to give),
+#: at most 6 T0 (the steady lengthening asymptote of the published set, 5.33 T0 at the speed limit, Huxley 1957's own
+#: excess over Katz 1939's 1.8 T0, and a tenth more for transients)
+HUXLEY_TENSION_T0 = (-1.0, 6.0)
+HUXLEY_TENSION_REASON = ("Huxley 1957's bridges bear from -1 T0 (every isometric bridge pushed back as far as it "
+                         "pulled) to 6 T0 (its steady lengthening asymptote, 5.33 T0, and a tenth more)")
 
 
 class ModelCannot(InputError):
@@ -74,6 +107,8 @@ class Model(ABC):
     #: the states (and mode flags) an Activate step after the protocol's start carries over from the fibre before it:
     #: its length and what is measured from it (activation_at: activation at fixed length from where the fibre is)
     carried_states: ClassVar[tuple[int, ...]] = ()
+    #: where the model's equations describe the fibre (``domain_at`` for one that depends on the parameters)
+    domain: ClassVar[Domain] = Domain()
     carried_modes: ClassVar[tuple[int, ...]] = ()
     finite: ClassVar[tuple[str, ...] | None] = None  #: observables a run must keep finite (None: all but flags)
     runaway_speed: ClassVar[float] = 0.0  #: spec[RUNAWAY] [nm/ms], for a model whose events read it
@@ -178,6 +213,40 @@ class Model(ABC):
     def rest_state(self, c) -> tuple[np.ndarray, np.ndarray]:
         """(y, mode) at an Activate step: activation from rest. Default: refused (ModelCannot)."""
         raise ModelCannot(f"the {self.name} model has no activation from rest (start the protocol with a hold)")
+
+    def domain_at(self, c) -> Domain:
+        """The model's Domain at constants c (default: the declared ``domain``)."""
+        return self.domain
+
+    def domain_problem(self, t, length, tension_T0, segments, protocol, c, fixed_overlap=False) -> str | None:
+        """None if every sample (t [ms], length change [nm per half-sarcomere], tension [T0]) lies in the model's
+        domain, else one line: what left it, where (the step and the time) and what is allowed. The sarcomere
+        length is the protocol's plus twice the half-sarcomere's change (``fixed_overlap``: not checked, see
+        simulation.simulate)."""
+        d = self.domain_at(c)
+        lo, hi = (-np.inf, np.inf) if fixed_overlap else filament_overlap_um()
+        sl = protocol.sarcomere_length_um + 2e-3 * length
+        checks = ((sl, (lo, hi), "the sarcomere length", "um",
+                   "filament overlap (Gordon, Huxley & Julian 1966), where bridges have sites to bind"),
+                  (length, d.excursion_nm, "the length change per half-sarcomere", "nm", d.excursion_reason),
+                  (tension_T0, d.tension_T0, "the tension", "T0", d.tension_reason))
+        for values, (a, b), what, unit, reason in checks:
+            outside = np.flatnonzero(~((values >= a) & (values <= b)))  # NaN is outside too
+            if outside.size:
+                i = outside[0]
+                where = next((s.label for s in segments if s.t0 <= t[i] <= s.t1), "the run")
+                return (f"{where}: {what} reached {values[i]:.6g} {unit} at t = {t[i]:.6g} ms, outside the "
+                        f"{self.name} model's domain [{a:.6g}, {b:.6g}] {unit}: {reason}")
+        return None
+
+    def check_domain(self, data: np.ndarray, segments, protocol, c, T0: float, fixed_overlap: bool = False) -> None:
+        """OutsideModelError if a run's samples (solvers.control rows) leave the model's domain (domain_problem)."""
+        from ..solvers import control as sc
+
+        problem = self.domain_problem(data[sc.ROW_T], data[sc.ROW_LENGTH], data[sc.ROW_TENSION] / T0, segments,
+                                      protocol, c, fixed_overlap)
+        if problem:
+            raise OutsideModelError(problem)
 
     def activation_at(self, c, y: np.ndarray, mode: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(y, mode) at an Activate step after the protocol's start, from the state (y, mode) before it: the rest

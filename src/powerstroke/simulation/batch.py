@@ -172,7 +172,8 @@ def simulate_many(protocol: Protocol, params: ParameterSet | None = None, *, var
     errors = np.full(n, "", dtype=object)
     T0 = np.array([case.T0 for case in cases])[setting_of_run]
     threshold = np.array([m.batch_refusal_threshold(case.c) for case in cases])[setting_of_run]
-    again = np.flatnonzero((status != 0) | (run_out[:, eng.R_REFUSAL_MAX] >= threshold))
+    outside = _may_leave_domain(m, cases, setting_of_run, columns, step_columns, amplitude_at, run_out, eng)
+    again = np.flatnonzero((status != 0) | (run_out[:, eng.R_REFUSAL_MAX] >= threshold) | outside)
     for i in again:  # simulate's own verdict, and its one-line error
         _rerun(m, cases[setting_of_run[i]], step_columns, columns, i, q_steps, segments, (rtol, atol), errors,
                step_out[i * n_steps:(i + 1) * n_steps], run_out[i], last_sample[i])
@@ -188,6 +189,34 @@ def simulate_many(protocol: Protocol, params: ParameterSet | None = None, *, var
                        error=errors.astype(str), varied=FrozenDict(columns), protocol=protocol, params=base, model=m,
                        stats=FrozenDict(runs=n, threads=workers, rerun=int(again.size), cases=len(cases),
                                         wall_time_s=time.perf_counter() - started))
+
+
+def _may_leave_domain(m, cases, setting_of_run, columns, step_columns, amplitude_at, run_out, eng) -> np.ndarray:
+    """Per run: may it leave the model's domain (Model.domain_problem)? Its peak or lowest tension outside the
+    envelope, or its commanded lengths (from the protocol alone: under length control the fibre is at its command
+    or, slack, between it and the longest length commanded since it was taut) outside filament overlap or the
+    model's excursion. Such a run is run again by simulate, whose one-line OutsideModelError (or result) it keeps."""
+    from ..models.base import filament_overlap_um
+
+    n = setting_of_run.size
+    moves = np.array([[seg.quintic[0] if seg.quintic is not None else seg.velocity * (seg.t1 - seg.t0)
+                       for seg in case.segments] for case in cases])  # [nm] each segment's commanded change
+    moves = moves[setting_of_run]
+    for name, index in step_columns.items():
+        moves[:, amplitude_at[index]] = columns[name]
+    path = np.concatenate([np.zeros((n, 1)), np.cumsum(moves, axis=1)], axis=1)  # the command's ends (monotone between)
+    shortest, longest = path.min(axis=1), path.max(axis=1)
+    lo, hi = filament_overlap_um()
+    outside = np.zeros(n, dtype=bool)
+    for j, case in enumerate(cases):
+        runs = setting_of_run == j
+        d = m.domain_at(case.c)
+        sl = case.protocol.sarcomere_length_um
+        outside[runs] |= ((sl + 2e-3 * shortest[runs] < lo) | (sl + 2e-3 * longest[runs] > hi)
+                          | (shortest[runs] < d.excursion_nm[0]) | (longest[runs] > d.excursion_nm[1])
+                          | (run_out[runs, eng.R_MIN] / case.T0 < d.tension_T0[0])
+                          | (run_out[runs, eng.R_MAX] / case.T0 > d.tension_T0[1]))
+    return outside
 
 
 @dataclass(frozen=True)

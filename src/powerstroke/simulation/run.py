@@ -14,7 +14,7 @@ from functools import cached_property, lru_cache
 import numpy as np
 
 from .._frozen import FrozenDict, ReadOnlyArrays, lock
-from ..errors import NumericalError
+from ..errors import NumericalError, OutsideModelError
 from ..models import get_model
 from ..parameters import ParameterSet
 from ..protocols.schema import Protocol
@@ -98,7 +98,7 @@ class SimulationResult(ReadOnlyArrays):
 
 def simulate(protocol: Protocol, params: ParameterSet | None = None, rtol: float = RTOL, atol: float = ATOL,
              progress=None, engine: str = "compiled", sample_ms: float | None = None,
-             model=None) -> SimulationResult:
+             model=None, fixed_overlap: bool = False) -> SimulationResult:
     """Integrate ``protocol`` step by step with ``model`` (a registry name or a Model; default the thesis's)
     and ``params`` (default the model's published set); returns states, outputs and solver statistics.
 
@@ -113,6 +113,13 @@ def simulate(protocol: Protocol, params: ParameterSet | None = None, rtol: float
     sampling; events are looked for at every step's end and at each sample on the dense output, so that
     only an event and its reversal inside one solver step could be missed. A run of more than MAX_SAMPLES
     samples is refused.
+
+    A run that leaves the model's domain (Model.domain_problem: the sarcomere length within filament overlap, the
+    model's own tension and excursion envelopes) ends with OutsideModelError, one line. ``fixed_overlap``: read the
+    run as sliding at the protocol's overlap throughout, as the thesis's steady isovelocity states and load clamps
+    are (Secs. 4.5, 5.3.2: the models' bridges see the protocol's sarcomere length, not the sliding's), so that the
+    sarcomere length is not held to filament overlap (experiments.isovelocity and load_clamp, steady-state devices
+    that slide for up to 1.5 s); every other limit of the domain still holds.
     """
     if engine not in ("compiled", "lsoda"):
         raise ValueError(f"engine must be 'compiled' or 'lsoda', got {engine!r}")
@@ -139,11 +146,17 @@ def simulate(protocol: Protocol, params: ParameterSet | None = None, rtol: float
         seg = segments[k] = m.begin_segment(seg, y, mode, c, floor)
         first = len(chunks)
         spec = _spec(seg, floor, m)
-        if engine == "compiled":
-            y, mode = _integrate_compiled(m, eng, seg, spec, y, mode, c, (rtol, atol), stats, chunks,
-                                          sample_dt(seg, protocol, sample_ms))
-        else:
-            y, mode = _integrate_scipy(m, eng, seg, spec, y, mode, c, (rtol, atol), stats, chunks)
+        try:
+            if engine == "compiled":
+                y, mode = _integrate_compiled(m, eng, seg, spec, y, mode, c, (rtol, atol), stats, chunks,
+                                              sample_dt(seg, protocol, sample_ms))
+            else:
+                y, mode = _integrate_scipy(m, eng, seg, spec, y, mode, c, (rtol, atol), stats, chunks)
+        except NumericalError as err:
+            # a solver that stops where the fibre has already left the model's domain: the domain is the cause
+            if not isinstance(err, OutsideModelError) and chunks:
+                m.check_domain(np.concatenate(chunks, axis=1), segments, protocol, c, T0, fixed_overlap)
+            raise
         if chunks:
             m.end_segment(seg, chunks[-1], y, mode)
         if sample_ms is not None and thinnable(seg, protocol):
@@ -161,9 +174,13 @@ def simulate(protocol: Protocol, params: ParameterSet | None = None, rtol: float
         data = data[:, keep]
     finite, finite_rows, flags = _rows(m)
     if not np.isfinite(data[finite_rows]).all():  # one pass; then name the first
+        first_bad = int(np.argmin(np.isfinite(data[finite_rows]).all(axis=0)))
+        m.check_domain(data[:, :first_bad], segments, protocol, c, T0, fixed_overlap)  # left the domain before: that is the cause
         key = next(key for key, row in finite if not np.isfinite(data[row]).all())
-        raise NumericalError(f"the run produced a non-finite {key}; please report the protocol")
+        raise NumericalError(f"the run produced a non-finite {key}, inside the {m.name} model's domain "
+                             f"(a solver failure)")
     m.finish_run(data, segments, c, stats)
+    m.check_domain(data, segments, protocol, c, T0, fixed_overlap)
     stats["wall_time_s"] = time.perf_counter() - started
     return SimulationResult._assemble(data, m, flags, segments=tuple(segments), constants=c, params=params,
                                       protocol=protocol, model=m, stats=stats)
@@ -218,13 +235,16 @@ def _integrate_compiled(m, eng, seg, spec, y, mode, c, tolerances, stats, chunks
                                                          sample_dt, MAX_STEPS, _method(m), False)
     status = info[eng.I_STATUS]
     if status != eng.OK:
+        if block.shape[1]:
+            chunks.append(block)  # the samples up to the stop: simulate reads the model's domain on them
         if status == eng.CHATTER:
             raise NumericalError(f"{seg.label}: the fibre switches between regimes without end")
         if status >= 16:
             raise m.status_error(int(status), seg, t_info, y, mode, c, [*chunks, block])
         what = f"needs more than {MAX_STEPS} steps" if status == eng.TOO_MANY_STEPS else "is not advancing"
         raise m.stall_error(seg, t_info, y, c) or NumericalError(
-            f"{seg.label}: the compiled integrator {what} near t = {t_info:.6g} ms; please report the protocol")
+            f"{seg.label}: the compiled integrator {what} near t = {t_info:.6g} ms, inside the {m.name} model's "
+            f"domain (a solver failure: tighter rtol or a slower command may pass it)")
     stats["nfev"] += int(info[eng.I_NFEV])
     stats["events"] += int(info[eng.I_EVENTS])
     _count(m, stats, counts)
@@ -254,7 +274,7 @@ def _integrate_scipy(m, eng, seg, spec, y, mode, c, tolerances, stats, chunks):
             evaluations[0] += 1
             if evaluations[0] > MAX_EVALUATIONS:
                 raise NumericalError(f"{seg.label}: the solver is not advancing near t = {t:.6g} ms "
-                                     f"({MAX_EVALUATIONS} evaluations); please report the protocol")
+                                     f"({MAX_EVALUATIONS} evaluations), inside the {m.name} model's domain")
             return eng.derivative(t, y, spec, c, current)[0]
 
         events = [_event(eng, spec, c, current, i) for i in range(eng.N_EVENTS)]

@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 
 from ...parameters import ParameterSet
-from ..base import LENGTH, LOAD, Model, ModelCannot, Observable
+from ..base import LENGTH, LOAD, Domain, Model, ModelCannot, Observable
 from ..thesis.model import MASSLESS
 from . import kernels as k
 from .equations import gordon_force_length, overlap_range_um, steady_tension
@@ -75,6 +75,16 @@ class HillModel(Model):
     def rest_state(self, c):
         """An Activate step starts from the resting activation a_min, isometric (the SEE at a_min T0)."""
         return self._isometric(c, c.a_min)
+
+    def domain_at(self, c):
+        """Tensions from 0: Hill's force-velocity ends at 0 at V_max (below, its linear extension has the CE shorten
+        faster than V_max) and the series element, a tendon-like spring, does not push (it goes slack); -0.01 T0,
+        the package's 1 % floor, is the resolution of zero. Above, the SEE bears any tension (T1 of a stretch is
+        its closed form); above fv_extrap Flen T0 the CE's velocity is on the extension, flagged per sample by the
+        fv_extrapolated observable, not refused."""
+        return Domain(tension_T0=(-0.01, float("inf")),
+                      tension_reason="Hill's force-velocity ends at 0 at V_max (below it, the CE would shorten faster "
+                                     "than V_max on the linear extension) and the series element does not push")
 
     def activation_at(self, c, y, mode):
         """A mid-protocol Activate: the resting activation a_min, isometric at the fibre's current length (the CE

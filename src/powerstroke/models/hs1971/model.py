@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..base import Model, Observable
+from ..base import Domain, Model, Observable
 from . import kernels as k
 from .equations import derived, n2_equilibrium
 
@@ -32,6 +32,15 @@ class HS1971Model(Model):
         Observable("extension", k.ROW_EXTENSION, "nm", "extension y of the elastic element of a head in position 1"),
     )
     kernels_module = "powerstroke.models.hs1971.kernels"
+
+    def domain_at(self, c):
+        """HS1971's bridges never detach: they are described over the quick-recovery steps (FHS1977's reach about
+        14 nm per half-sarcomere: the thesis quotes T2 near zero at -13 to -14 nm); beyond two head steps (2 h = 16 nm)
+        from the isometric state a real bridge would have left its actin site. (The tension then stays within
+        (y_iso + L + h n2) / y_T, between -2 h / y_T and (2 h + h) / y_T T0.)"""
+        return Domain(excursion_nm=(-2.0 * c.h, 2.0 * c.h),
+                      excursion_reason=f"HS1971's bridges never detach; beyond two head steps (2 h = {2 * c.h:g} nm) "
+                                       "from the isometric state a real bridge would have left its site")
 
     @property
     def parameters(self):

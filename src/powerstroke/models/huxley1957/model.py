@@ -17,7 +17,7 @@ import numpy as np
 
 from ..._jit import python_function
 from ...errors import OutsideModelError
-from ..base import Model, Observable
+from ..base import HUXLEY_TENSION_REASON, HUXLEY_TENSION_T0, Domain, Model, Observable
 from . import kernels as k
 
 #: the largest n (|mean| + |slope|) a bin may carry off the grid: the tension it takes along, K n dx |x_edge|,
@@ -83,6 +83,7 @@ class Huxley1957Model(Model):
     states = ("s", "v", "length", "lost")  #: then n0.. and d0.. of each bin (set per grid in __init__)
     controls = frozenset({"length", "load"})
     conditions = frozenset()
+    domain = Domain(tension_T0=HUXLEY_TENSION_T0, tension_reason=HUXLEY_TENSION_REASON)  #: and the grid ("lost")
     carried_states = (k.S, k.LENGTH)  #: a mid-protocol Activate keeps the length and the grid's offset from it
     observables = (
         Observable("attached", k.ROW_ATTACHED, "", "fraction of the heads attached ((1/l) integral of n dx)"),

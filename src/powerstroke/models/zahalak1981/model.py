@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from ...errors import NumericalError
-from ..base import Model, Observable
+from ..base import HUXLEY_TENSION_REASON, HUXLEY_TENSION_T0, Domain, Model, Observable
 from . import kernels as k
 from . import steady
 
@@ -31,6 +31,9 @@ class Zahalak1981Model(Model):
                    "detachment flux, integral of g n over x/h (equal to the attachment flux in a steady state)"),
     )
     kernels_module = "powerstroke.models.zahalak1981.kernels"
+    #: the moments approximate Huxley 1957's distribution: its bridges' domain
+    domain = Domain(tension_T0=HUXLEY_TENSION_T0, tension_reason=HUXLEY_TENSION_REASON + " (Zahalak's moments "
+                    "approximate its distribution)")
     carried_states = (k.LENGTH,)  #: a mid-protocol Activate keeps the length
     runaway_speed = RUNAWAY_SPEED
 
