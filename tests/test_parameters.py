@@ -220,3 +220,19 @@ def test_a_pole_of_the_fitted_rates_inside_their_range_is_refused():
     with pytest.raises(ParameterError, match="F of Eq. 4.43 has a pole"):
         THESIS.replace(A13=0.5)  # A12 + A13 v = 0.396 + 0.5 v vanishes at -0.79 um/s
     assert THESIS.replace(A13=-0.2).A13 == -0.2  # its pole at +1.98 um/s lies beyond A66, where Eq. 4.45 holds
+
+
+def test_parameters_that_make_the_model_vanish_are_refused_in_one_line():
+    """A12 = 1e308 is within its bounds, but F = (A11 v + A10) v + A17) / (A13 v + A12) (Eq. 4.43) then underflows:
+    at v = 0 F = A17 / A12 = 1e-311 /ms, so N_s0 = Z F/(F + G) (Eq. 4.4) and the isometric tension k N_s0 x_bar_0 are
+    of order 1e-308 T0, far below the tension floor (1e-2 T0), the declared least: refused before a run."""
+    from powerstroke import THESIS
+    from powerstroke.errors import ParameterError
+    from powerstroke.protocols.schema import Hold, Protocol
+    from powerstroke.simulation import simulate
+
+    with pytest.raises(ParameterError) as err:
+        simulate(Protocol(steps=(Hold(1.0),)), THESIS.replace(A12=1e308))
+    message = str(err.value)
+    assert "\n" not in message and message.startswith("A12 = 1e+308: the isometric tension")
+    assert "at least 0.01 T0" in message

@@ -8,13 +8,16 @@ load clamp that pulls the fibre apart, each said in one line with its cause.
 
 from __future__ import annotations
 
+import math
 from dataclasses import replace
+from functools import lru_cache
 
 import numpy as np
 
 from ..._jit import python_function
 from ...analysis.transients import X_BAR_RETURN_NM
 from ...model.transient import build_constants, steady_bridges, tension
+from ...errors import ParameterError
 from ...parameters import THESIS
 from ..base import Model, Observable
 from . import kernels as k
@@ -22,6 +25,30 @@ from . import kernels as k
 RUNAWAY_SPEED = 50.0  #: [nm/ms] stretch faster than this in a load clamp: the fibre is lost (no passive element)
 MASSLESS = 1e-9  #: [T0 ms^2/nm] lighter than this the apparatus is treated as massless
 TRAP_MS = 1.0  #: [ms] x_bar held beyond Eq. 5.10's pole this long is trapped (it passes through in ~0.01 ms)
+#: [T0] the least isometric tension at the reference conditions (saturating calcium, atp_ref, 2.1 um, temperature_ref)
+#: a parameter set may leave: the tension floor (Sec. 5.2), below which a fibre cannot be told from a slack one
+MIN_ISOMETRIC_T0 = 0.01
+
+
+@lru_cache(maxsize=256)
+def vanishing_problem(params) -> str | None:
+    """None, or why the parameter set makes the model vanish: its isometric tension k N_s0 x_bar_0 (Eqs. 3.3, 4.4)
+    at the reference conditions is not finite (a rate overflows) or below MIN_ISOMETRIC_T0 of T0 (a rate underflows:
+    A12 = 1e308, within its bounds, leaves 5.5e-309 T0). One line naming the values that differ from the thesis's."""
+    try:
+        with np.errstate(all="ignore"):
+            c = build_constants(params)
+            iso = float(c.k * steady_bridges(0.0, c) * c.x_0 * c.x_scale / params.T0)
+    except (ArithmeticError, ValueError):
+        iso = math.nan
+    if math.isfinite(iso) and iso >= MIN_ISOMETRIC_T0:
+        return None
+    published = THESIS.values()
+    changed = [f"{name} = {value:g}" for name, value in params.values().items() if value != published.get(name)]
+    what = ", ".join(changed[:4]) + (" ..." if len(changed) > 4 else "") if changed else "these values"
+    return (f"{what}: the isometric tension at the reference conditions (k N_s0 x_bar_0, Eqs. 3.3 and 4.4) is "
+            f"{iso:.3g} T0; allowed are parameter sets that keep it finite and at least {MIN_ISOMETRIC_T0:g} T0 (the "
+            f"tension floor): a rate overflows or underflows")
 
 
 class ThesisModel(Model):
@@ -59,6 +86,9 @@ class ThesisModel(Model):
         return THESIS
 
     def constants(self, params, protocol):
+        problem = vanishing_problem(params)
+        if problem:
+            raise ParameterError(problem)
         return build_constants(params, protocol.pca, protocol.atp_mM, protocol.sarcomere_length_um,
                                protocol.temperature_C)
 
