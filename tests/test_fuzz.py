@@ -181,3 +181,129 @@ def test_fuzz_10000(protocol):
 def test_fuzz_report():
     """Prints the tally of the slow run (run it after test_fuzz_10000, in the same session, with -s)."""
     print("\nfuzz tally:", dict(TALLY))
+
+
+# --- every registered model (issue 22) ------------------------------------------------------------------------
+# Each draw picks a model, the conditions it responds to (the others at their defaults, which it requires), a
+# floor and its reading, and 1-4 steps of every kind. What must hold, from the model's declaration and the protocol
+# alone: the run is finite and inside the model's declared domain (Model.domain_at: filament overlap, its tension
+# and excursion envelopes), or it is refused in one line by a domain error (OutsideModelError), by what the model
+# does not describe (ModelCannot), or by the thesis's load-clamp runaway; nothing else. Every length command ends
+# at its commanded length, or (slack) between it and the longest length commanded since the fibre was taut.
+MODEL_TALLY = collections.Counter()
+END_TOL_NM = 0.01  #: as test_length_control.LENGTH_TOL_NM: the engines reach 1e-8 nm
+RUNAWAYS = ("exceeds what it can hold", "overshoots into a stretch past yield")
+
+
+def _model_names():
+    from powerstroke.models import registry
+
+    return sorted(registry())
+
+
+@st.composite
+def model_protocols(draw):
+    from powerstroke.models import get_model
+    from powerstroke.protocols.schema import FLOOR_READINGS, Series
+
+    name = draw(st.sampled_from(_model_names()))
+    m = get_model(name)
+    head = {key: draw(_within(_bounds(Protocol, key))) for key in ("pca", "atp_mM", "sarcomere_length_um")
+            if key in m.conditions}
+    if "temperature_C" in m.conditions:
+        head["temperature_C"] = draw(_within(TEMPERATURE_RANGE_C))
+    head["tension_floor"] = draw(_within(_bounds(Protocol, "tension_floor")))
+    head["floor_reading"] = draw(st.sampled_from(sorted(FLOOR_READINGS)))
+    if m.in_series:  # a few half-sarcomeres: the length rules do not depend on how many
+        head["series"] = Series(draw(st.integers(1, 3)), draw(st.floats(0.0, 0.1)))
+    kinds = st.one_of(activate, hold, ramp, length_step(), length_trace(), load_clamp())
+    steps = []
+    sl = head.get("sarcomere_length_um", Protocol.sarcomere_length_um)
+    for step in draw(st.lists(kinds, min_size=1, max_size=4)):
+        if isinstance(step, dict):
+            muscle = step.pop("muscle_length_nm")
+            step = LoadClamp(**step, half_sarcomeres=muscle / (sl * 500.0))
+        steps.append(step)
+    try:
+        return name, Protocol(steps=tuple(steps), **head)
+    except InputError:
+        reject()
+
+
+def _commanded_ends(protocol, r):
+    """(index of each length command's last sample, commanded length, the longest commanded since taut) from the
+    protocol alone; a load clamp restarts the count where it left the fibre."""
+    t, target, highest, out = 0.0, 0.0, 0.0, []
+    for step in protocol.steps:
+        t += step.duration + (step.recovery if isinstance(step, LengthStep) else 0.0)
+        i = int(np.searchsorted(r.t, t + 1e-9)) - 1
+        start = target
+        if isinstance(step, Ramp):
+            target += step.velocity * step.duration
+        elif isinstance(step, LengthStep):
+            target += step.amplitude
+        elif isinstance(step, LengthTrace):
+            highest = max(highest, start + max(step.length))
+            target += step.length[-1]
+        elif isinstance(step, LoadClamp):
+            target = highest = float(r.length[i])
+            continue
+        highest = max(highest, start, target)
+        out.append((i, target, highest))
+        if not r.observables.get("slack", np.zeros(r.t.size, dtype=bool))[i]:
+            highest = target
+    return out
+
+
+def check_model_protocol(name, protocol) -> None:
+    from powerstroke.models import get_model
+    from powerstroke.models.base import ModelCannot, filament_overlap_um
+
+    m = get_model(name)
+    try:
+        r = simulate(protocol, model=name)
+    except (OutsideModelError, ModelCannot) as err:
+        assert "\n" not in str(err), str(err)
+        MODEL_TALLY[f"{name}: {type(err).__name__}"] += 1
+        return
+    except NumericalError as err:
+        assert any(w in str(err) for w in RUNAWAYS) and "\n" not in str(err), f"{name}: {err}"
+        MODEL_TALLY[f"{name}: runaway"] += 1
+        return
+    for key in ("t", "length", "commanded_length", "velocity", "tension"):
+        assert np.all(np.isfinite(getattr(r, key))), (name, key)
+    d = m.domain_at(r.constants)
+    lo, hi = filament_overlap_um()
+    sl = protocol.sarcomere_length_um + 2e-3 * r.length
+    assert np.all((sl >= lo) & (sl <= hi)), (name, sl.min(), sl.max())
+    assert np.all((r.length >= d.excursion_nm[0]) & (r.length <= d.excursion_nm[1])), name
+    tension = r.tension / r.T0
+    assert np.all((tension >= d.tension_T0[0]) & (tension <= d.tension_T0[1])), (name, tension.min(), tension.max())
+    slack = r.observables.get("slack", np.zeros(r.t.size, dtype=bool))
+    for i, target, highest in _commanded_ends(protocol, r):
+        assert r.commanded_length[i] == pytest.approx(target, abs=END_TOL_NM), (name, r.t[i])
+        if slack[i]:
+            assert target - END_TOL_NM <= r.length[i] <= highest + END_TOL_NM, (name, r.length[i], target, highest)
+        else:
+            assert r.length[i] == pytest.approx(target, abs=END_TOL_NM), (name, r.t[i], r.length[i], target)
+    assert np.all(r.velocity[slack] <= 1e-12), name  # a slack fibre never lengthens
+    MODEL_TALLY[f"{name}: ran"] += 1
+
+
+@settings(max_examples=200, **SETTINGS)
+@given(model_protocols())
+def test_fuzz_every_model_ci(case):
+    check_model_protocol(*case)
+
+
+@pytest.mark.slow
+@settings(max_examples=10_000, **SETTINGS)
+@given(model_protocols())
+def test_fuzz_every_model_10000(case):
+    check_model_protocol(*case)
+
+
+@pytest.mark.slow
+def test_fuzz_every_model_report():
+    """The tally of the slow run by model and outcome (run after test_fuzz_every_model_10000, with -s)."""
+    print("\nfuzz tally by model:", dict(sorted(MODEL_TALLY.items())))
