@@ -188,11 +188,13 @@ def test_fuzz_report():
 # floor and its reading, and 1-4 steps of every kind. What must hold, from the model's declaration and the protocol
 # alone: the run is finite and inside the model's declared domain (Model.domain_at: filament overlap, its tension
 # and excursion envelopes), or it is refused in one line by a domain error (OutsideModelError), by what the model
-# does not describe (ModelCannot), or by the thesis's load-clamp runaway; nothing else. Every length command ends
+# does not describe (ModelCannot), or by a load clamp's runaway (RUNAWAYS); nothing else. Every length command ends
 # at its commanded length, or (slack) between it and the longest length commanded since the fibre was taut.
 MODEL_TALLY = collections.Counter()
 END_TOL_NM = 0.01  #: as test_length_control.LENGTH_TOL_NM: the engines reach 1e-8 nm
-RUNAWAYS = ("exceeds what it can hold", "overshoots into a stretch past yield")
+#: the load-clamp runaways (one line each, with their cause): the thesis's (run._runaway) and the peers' (a load above
+#: what the bridges or bonds hold pulls the fibre apart)
+RUNAWAYS = ("exceeds what it can hold", "overshoots into a stretch past yield", "is pulled apart")
 
 
 def _model_names():
