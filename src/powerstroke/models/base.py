@@ -107,6 +107,12 @@ class Model(ABC):
     #: the states (and mode flags) an Activate step after the protocol's start carries over from the fibre before it:
     #: its length and what is measured from it (activation_at: activation at fixed length from where the fibre is)
     carried_states: ClassVar[tuple[int, ...]] = ()
+    #: [T0 ms/nm] a load clamp's viscosity below this is read as none (the model's inviscid path): for a model with no
+    #: viscous term of its own, a massless clamp moves at (load - T)/viscosity, and 1e-300 T0 ms/nm drove it at
+    #: 1e300 nm/ms, where the integrator could not advance; 1e-3 is the viscosity at which 1 T0 of imbalance moves
+    #: the fibre at the speed limit of every length command (1000 um/s), which it does not limit (thesis: 0, its A46
+    #: keeps the speed finite)
+    inviscid_below: ClassVar[float] = 0.0
     #: where the model's equations describe the fibre (``domain_at`` for one that depends on the parameters)
     domain: ClassVar[Domain] = Domain()
     carried_modes: ClassVar[tuple[int, ...]] = ()

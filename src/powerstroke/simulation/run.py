@@ -207,7 +207,7 @@ def _spec(seg: Segment, floor: float, model) -> np.ndarray:
         spec[sc.KIND] = sc.KIND_LOAD
         spec[sc.LOAD_START], spec[sc.LOAD_END], spec[sc.LOAD_RAMP] = seg.load
         spec[sc.MASS] = model.spec_mass(seg)
-        spec[sc.VISCOSITY] = seg.viscosity
+        spec[sc.VISCOSITY] = seg.viscosity if seg.viscosity >= model.inviscid_below else 0.0  # (Model.inviscid_below)
     elif seg.quintic is not None:
         spec[sc.KIND] = sc.KIND_QUINTIC
         spec[sc.AMPLITUDE], spec[sc.DURATION] = seg.quintic

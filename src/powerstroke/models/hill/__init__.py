@@ -32,6 +32,7 @@ class HillModel(Model):
                    "the inverse force-velocity is on its linear extension (below 0 or near the plateau)"),
     )
     kernels_module = "powerstroke.models.hill.kernels"
+    inviscid_below = 1e-3  #: no viscous term of its own (Model.inviscid_below)
     #: what ``powerstroke fit --model hill`` fits by default: the hyperbola's curvature (V_m is the scale), and
     #: the series compliance that sets T1
     fit_names = {"force-velocity": ("Af",), "length-steps": ("y0",)}

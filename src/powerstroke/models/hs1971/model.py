@@ -32,6 +32,7 @@ class HS1971Model(Model):
         Observable("extension", k.ROW_EXTENSION, "nm", "extension y of the elastic element of a head in position 1"),
     )
     kernels_module = "powerstroke.models.hs1971.kernels"
+    inviscid_below = 1e-3  #: no viscous term of its own (Model.inviscid_below)
 
     def domain_at(self, c):
         """HS1971's bridges never detach: they are described over the quick-recovery steps (FHS1977's reach about

@@ -31,6 +31,7 @@ class Zahalak1981Model(Model):
                    "detachment flux, integral of g n over x/h (equal to the attachment flux in a steady state)"),
     )
     kernels_module = "powerstroke.models.zahalak1981.kernels"
+    inviscid_below = 1e-3  #: no viscous term of its own (Model.inviscid_below)
     #: the moments approximate Huxley 1957's distribution: its bridges' domain
     domain = Domain(tension_T0=HUXLEY_TENSION_T0, tension_reason=HUXLEY_TENSION_REASON + " (Zahalak's moments "
                     "approximate its distribution)")
