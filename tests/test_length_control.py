@@ -385,3 +385,17 @@ def test_floor_reading_is_validated_in_one_line():
 
     with pytest.raises(InputError, match="floor_reading: expected one of 'slack', 'follow', got 'taut'"):
         Protocol(steps=(Hold(1.0),), floor_reading="taut")
+
+
+def test_experiments_length_step_takes_the_floor_reading():
+    """experiments.length_step(..., floor_reading="follow"): an 8 nm release in 0.2 ms ends at -8 nm at the end of
+    its ramp (the command, from the protocol), where read as slack the fibre is still 0.1 nm or more longer."""
+    from powerstroke.experiments import length_step
+
+    _, follow = length_step(-8.0, 0.2, floor_reading="follow")
+    _, slack = length_step(-8.0, 0.2)
+    end = float(follow.segments[1].t1)  # the ramp's end (hold, ramp, recovery)
+    i, j = np.searchsorted(follow.t, end + 1e-9) - 1, np.searchsorted(slack.t, end + 1e-9) - 1
+    assert follow.length[i] == pytest.approx(-8.0, abs=1e-9)
+    assert slack.slack[j] and slack.length[j] > -8.0 + 0.1
+    assert follow.protocol.floor_reading == "follow" and slack.protocol.floor_reading == "slack"
