@@ -168,7 +168,7 @@ def test_a_stiff_clamp_with_x_bar_resting_on_a_kink_takes_rosenbrock_steps():
     protocol = Protocol(steps=(LoadClamp(load=0.0, ramp=0.0, duration=32.0, mass=0.25, viscosity=5.0,
                                          half_sarcomeres=0.43865),),
                         pca=0.0, atp_mM=0.0, sarcomere_length_um=5.0, temperature_C=0.0, tension_floor=1e-9)
-    r = simulate(protocol)
+    r = simulate(protocol, fixed_overlap=True)  # an engine test: 5 um is outside the model's domain (issue 22)
     assert r.stats["steps"] < 1000 and r.stats["stiff_steps"] > 0
     assert np.all(r.N_s < 1e-20)  # no overlap at 5 um (none beyond 3.65 um, Gordon et al.): rounding only
 
@@ -183,8 +183,12 @@ def test_a_solver_stalled_beyond_the_pole_says_the_model_left_its_domain():
                                                           half_sarcomeres=2.193266316856917)),
                         pca=0.0, atp_mM=0.0, sarcomere_length_um=1.0, temperature_C=0.0, tension_floor=0.25)
     with pytest.raises(OutsideModelError) as err:
-        simulate(protocol)
-    assert "\n" not in str(err.value) and "Eq. 5.10" in str(err.value)
+        simulate(protocol)  # (issue 22: 1 um is outside filament overlap, refused at t = 0)
+    assert "\n" not in str(err.value) and "the sarcomere length reached 1 um at t = 0 ms" in str(err.value)
+    # Read at the protocol's overlap the stall no longer arises: the ramp's fibre (no bridges) is slack and, since
+    # issue 22, no longer drawn out by the floor against its command, so the clamp starts from its own length
+    r = simulate(protocol, fixed_overlap=True)
+    assert np.all(np.isfinite(r.tension)) and r.length[r.t <= 1.0].max() == 0.0
 
 
 def test_a_load_ramp_shorter_than_the_time_resolution_is_a_step():

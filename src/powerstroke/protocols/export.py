@@ -16,7 +16,7 @@ from .schema import FLOOR_READINGS, MAX_STIMULI, REQUIRED, STEP_KINDS, LengthTra
 #: a number followed by a unit; "nan ms" and "inf ms" do not match
 QUANTITY_PATTERN = r"^\s*[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?\s*[^\s\d.+-].*$"
 _TEXT = {"name": {"type": "string", "description": "a name for the protocol"},
-         "floor_reading": {"enum": list(FLOOR_READINGS), "default": "slack",
+         "floor_reading": {"type": "string", "enum": list(FLOOR_READINGS), "default": "slack", "examples": ["slack"],
                            "description": "the reading of the tension floor under length control: "
                                           + "; ".join(f"{k!r}: {v}" for k, v in FLOOR_READINGS.items())},
          "file": {"type": "string", "description": "a CSV with columns 'time [ms]' and 'length [nm]', "
