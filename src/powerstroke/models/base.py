@@ -231,6 +231,13 @@ class Model(ABC):
         simulation.simulate)."""
         d = self.domain_at(c)
         lo, hi = (-np.inf, np.inf) if fixed_overlap else filament_overlap_um()
+        if length.size:  # the common case, inside: four reductions (a short run takes 0.2 ms; this is on each)
+            short, long_ = float(length.min()), float(length.max())
+            low, high = float(tension_T0.min()), float(tension_T0.max())
+            sl0 = protocol.sarcomere_length_um
+            if (lo <= sl0 + 2e-3 * short and sl0 + 2e-3 * long_ <= hi and d.excursion_nm[0] <= short
+                    and long_ <= d.excursion_nm[1] and d.tension_T0[0] <= low and high <= d.tension_T0[1]):
+                return None
         sl = protocol.sarcomere_length_um + 2e-3 * length
         checks = ((sl, (lo, hi), "the sarcomere length", "um",
                    "filament overlap (Gordon, Huxley & Julian 1966), where bridges have sites to bind"),
