@@ -48,7 +48,8 @@ def prepare(store: Path, sweep: Sweep, n_points: int, n_chunks: int, create: boo
     if (store / META).exists():
         meta = read_meta(store)
         if meta.get("fingerprint") != sweep.fingerprint:
-            theirs, ours = meta.get("identity", {}), sweep.identity
+            # compared as stored: through JSON, where a tuple is a list (else every spec "differs" in vary)
+            theirs, ours = meta.get("identity", {}), json.loads(json.dumps(sweep.identity))
             differ = [key for key in ours if theirs.get(key) != ours[key]] or ["identity"]
             raise InputError(f"--out {store}: written by a different sweep spec ({meta.get('spec_path')}; it differs "
                              f"in {', '.join(differ)}); give another --out, or remove it to start again")
