@@ -5,7 +5,8 @@ The curve formulas are checked against what OpenSim states of them: the points a
 curve is built through (SmoothSegmentedFunctionFactory.cpp) and the key points OpenSim's own test
 asserts (testDeGrooteFregly2016Muscle.cpp). The exported file, read back, must give the fit's own
 least-squares residual (nothing lost in the writing), and the fit must be a least-squares minimum.
-With the `opensim` package (conda only; skipped without it) OpenSim itself evaluates the file.
+With the `opensim` package (`pip install opensim`: OpenSim 4.6, part of the `test` extra; skipped without it)
+OpenSim itself reads, finalizes and evaluates the file.
 """
 
 import xml.etree.ElementTree as ET
@@ -172,7 +173,13 @@ def test_the_fragment_is_well_formed_xml_naming_the_muscle():
 @pytest.mark.parametrize("muscle", MUSCLES)
 def test_opensim_evaluates_the_exported_muscle_as_powerstroke_does(muscle, tmp_path):
     """OpenSim's own curves at the exported properties against the transcription here (1e-9) and against
-    powerstroke's steady curves (the fit's residual)."""
+    powerstroke's steady curves (the fit's residual).
+
+    The muscle is finalized first, as a model does: before that its curve objects still evaluate OpenSim's
+    default curves (measured with OpenSim 4.6: the 0.28 and 0.47 of peak force once taken for a transcription
+    error), and finalizing is where OpenSim refuses properties (a near-vmax slope below SimTK::SqrtEps, which
+    the fit once ended on). Finalized with a rigid tendon, OpenSim sets both at-vmax slopes to 0 (it logs
+    "Parameter update for the damped-model"): the transcription is evaluated at the properties OpenSim holds."""
     opensim = pytest.importorskip("opensim")
     out = tmp_path / "m.osim"
     out.write_text(osim_fragment(fit(muscle)))
@@ -187,9 +194,22 @@ def test_opensim_evaluates_the_exported_muscle_as_powerstroke_does(muscle, tmp_p
         fv = np.array([opensim.DeGrooteFregly2016Muscle.calcForceVelocityMultiplier(float(a)) for a in v])
     else:
         m = opensim.Millard2012EquilibriumMuscle.safeDownCast(obj)
-        fl = np.array([m.getActiveForceLengthCurve().calcValue(float(a)) for a in x])
-        fv = np.array([m.getForceVelocityCurve().calcValue(float(a)) for a in v])
-    assert np.allclose(fl, f.fl(x), atol=1e-9) and np.allclose(fv, f.fv(v), atol=1e-9)
+        m.finalizeFromProperties()  # raises if OpenSim refuses a property
+        curve_fl, curve_fv = m.getActiveForceLengthCurve(), m.getForceVelocityCurve()
+        fl = np.array([curve_fl.calcValue(float(a)) for a in x])
+        fv = np.array([curve_fv.calcValue(float(a)) for a in v])
+        held = {k: getattr(curve_fv, f"get_{k}")() for k in MILLARD_FV}  # what OpenSim evaluates after finalizing
+        assert held["concentric_slope_at_vmax"] == held["eccentric_slope_at_vmax"] == 0.0
+        assert {k: held[k] for k in held if "_at_vmax" not in k} == {k: v for k, v in f.force_velocity.items()
+                                                                      if "_at_vmax" not in k}
+        assert np.allclose(fv, millard_force_velocity(v, **held), atol=1e-9)
+        f_held = replace(f, force_velocity=held)
+    assert np.allclose(fl, f.fl(x), atol=1e-9)
+    if muscle == DGF:
+        assert np.allclose(fv, f.fv(v), atol=1e-9)
     e = f.errors()
     assert _rms(fl - c.force_length) == pytest.approx(e["force-length RMS"], abs=1e-9)
-    assert _rms(fv - c.force_velocity) == pytest.approx(e["force-velocity RMS"], abs=1e-9)
+    # the zeroed at-vmax slopes (fitted 1.1e-7 and 1e-21) act only beyond 0.9 vmax: the residual moves < 1e-8
+    assert _rms(fv - c.force_velocity) == pytest.approx(e["force-velocity RMS"], abs=1e-8)
+    if muscle == MILLARD:
+        assert _rms(fv - c.force_velocity) == pytest.approx(f_held.errors()["force-velocity RMS"], abs=1e-9)

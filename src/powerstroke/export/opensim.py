@@ -161,8 +161,10 @@ def millard_force_velocity(norm_velocity, concentric_slope_at_vmax, concentric_s
     dc, dnc, diso, de, dne, fmax = (concentric_slope_at_vmax, concentric_slope_near_vmax, isometric_slope,
                                     eccentric_slope_at_vmax, eccentric_slope_near_vmax,
                                     max_eccentric_velocity_force_multiplier)
+    # OpenSim 4.6's Millard2012EquilibriumMuscle also refuses near-vmax slopes below SimTK::SqrtEps when the
+    # muscle is finalized ("Slope near eccentric vmax cannot be less than SimTK::SqrtEps"), measured with pip's opensim
     if not (fmax > 1 and 0 <= dc < 1 and dc < dnc <= 1 and diso > max(1.0, fmax - 1) and 0 <= de <= dne < fmax - 1
-            and 0 <= concentric_curviness <= 1 and 0 <= eccentric_curviness <= 1):
+            and min(dnc, dne) >= _ROOT_EPS and 0 <= concentric_curviness <= 1 and 0 <= eccentric_curviness <= 1):
         return None
     cc, ce = _curviness(concentric_curviness), _curviness(eccentric_curviness)
     y_near_c = 0.5 * dnc * 0.1 + 0.5 * dc * 0.1
@@ -175,9 +177,9 @@ def millard_force_velocity(norm_velocity, concentric_slope_at_vmax, concentric_s
 #: fitted properties: start (OpenSim's defaults, ActiveForceLengthCurve.cpp, ForceVelocityCurve.cpp) and bounds
 MILLARD_FL = {"min_norm_active_fiber_length": (0.4441, 0.05, 0.99), "transition_norm_fiber_length": (0.73, 0.1, 0.99),
               "max_norm_active_fiber_length": (1.8123, 1.01, 3.0), "shallow_ascending_slope": (0.8616, 0.0, 10.0)}
-MILLARD_FV = {"concentric_slope_at_vmax": (0.0, 0.0, 0.999), "concentric_slope_near_vmax": (0.25, 0.0, 1.0),
+MILLARD_FV = {"concentric_slope_at_vmax": (0.0, 0.0, 0.999), "concentric_slope_near_vmax": (0.25, _ROOT_EPS, 1.0),
               "isometric_slope": (5.0, 1.0, 100.0), "eccentric_slope_at_vmax": (0.0, 0.0, 5.0),
-              "eccentric_slope_near_vmax": (0.15, 0.0, 5.0), "max_eccentric_velocity_force_multiplier": (1.4, 1.001, 5.0),
+              "eccentric_slope_near_vmax": (0.15, _ROOT_EPS, 5.0), "max_eccentric_velocity_force_multiplier": (1.4, 1.001, 5.0),
               "concentric_curviness": (0.6, 0.0, 1.0), "eccentric_curviness": (0.9, 0.0, 1.0)}
 MINIMUM_VALUE = 0.0  #: powerstroke's tension is zero outside the overlap (Eq. 4.9 clipped at 0); see docs/formats.md
 _REFUSED = 10.0  #: residual of properties OpenSim refuses, so that the search turns back
