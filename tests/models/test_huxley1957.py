@@ -98,13 +98,19 @@ def test_v_max_is_where_the_tension_vanishes():
     assert MODEL.velocity_scale(P) == V_MAX
 
 
-def test_steady_force_velocity_is_the_closed_form():
-    u = np.array([-1.0, -0.3, 0.0, 0.2])
+def test_steady_force_velocity_against_integration():
+    """The model's steady force-velocity (velocities in um/s = nm/ms, + = stretch) against the steady equation
+    integrated along x here (_steady_by_integration, not the closed forms the method evaluates), 1e-7 as
+    above; at v = 0 Huxley's isometric solution n = a on [0, h]: T/T0 = 1 and the flux f1 (1 - a) h / 2 / l."""
+    u = np.array([-1.5, -0.3, 0.0, 0.2])
     s = MODEL.steady_force_velocity(u, P)
-    np.testing.assert_array_equal(s["tension"], cf.steady_tension(u, P))
-    np.testing.assert_array_equal(s["atp_rate"], cf.steady_atp_rate(u, P))
-    T0, V_m = MODEL.tension_scale(P, None), MODEL.velocity_scale(P)
-    np.testing.assert_allclose(s["energy_rate"], P.e * P.n_heads * cf.steady_atp_rate(u, P) / (T0 * V_m), rtol=1e-15)
+    a = P.f1 / (P.f1 + P.g1)
+    expected = [_steady_by_integration(v) if v != 0 else (1.0, P.f1 * (1 - a) * P.h / 2 / P.l) for v in u]
+    np.testing.assert_allclose(s["tension"], [T for T, _ in expected], rtol=1e-7)
+    np.testing.assert_allclose(s["atp_rate"], [J for _, J in expected], rtol=1e-7)
+    # energy rate = e n_heads J in units of T0 V_m: e = 64.2 pN nm per ATP (the thesis's), T0 = 449.7 pN
+    np.testing.assert_allclose(s["energy_rate"], 64.2 * P.n_heads * np.array([J for _, J in expected])
+                               / (449.7 * V_MAX), rtol=1e-6)
 
 
 # --- (a) isometric ---------------------------------------------------------------------------------
