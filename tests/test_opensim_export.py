@@ -181,6 +181,7 @@ def test_opensim_evaluates_the_exported_muscle_as_powerstroke_does(muscle, tmp_p
     the fit once ended on). Finalized with a rigid tendon, OpenSim sets both at-vmax slopes to 0 (it logs
     "Parameter update for the damped-model"): the transcription is evaluated at the properties OpenSim holds."""
     opensim = pytest.importorskip("opensim")
+    opensim.Logger.removeFileSink()  # else OpenSim writes opensim.log into the working directory
     out = tmp_path / "m.osim"
     out.write_text(osim_fragment(fit(muscle)))
     obj = opensim.OpenSimObject.makeObjectFromFile(str(out))

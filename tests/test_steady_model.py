@@ -104,22 +104,23 @@ def test_no_bridge_stays_attached_above_max_stretch_speed():
 
 
 @pytest.mark.parametrize("conditions", [{}, {"pca": 6.0, "atp_mM": 2.0, "sarcomere_length_um": 2.5}])
-def test_the_steady_state_is_the_dynamic_models_steady_curve(conditions):
-    """Issue 10: Eqs. 4.23, 4.25/4.42, 4.41 and 4.43-4.46 are written once and serve both paths. On both sides of
-    the kinks (v = 0, A66), and at other calcium, ATP and length, steady_state's theta_dot, x_bar and N_s are the
-    dynamic model's steady curve (theta_ss, x_ss and steady_bridges on build_constants at the same conditions and
-    the reference temperature). The two apply the calcium and ATP scales in different orders: equal to rounding."""
-    from powerstroke._jit import python_function
-    from powerstroke.model.transient import build_constants, steady_bridges, theta_ss, x_ss
+@pytest.mark.parametrize("v", [-0.5, -0.2, 0.3])
+def test_the_steady_state_is_where_the_dynamic_model_settles(conditions, v):
+    """Issue 10 wrote Eqs. 4.23, 4.25/4.42, 4.41 and 4.43-4.46 once for both paths; comparing steady_state with
+    those same functions would compare them with themselves (issue 29). Here the route is the dynamic model's
+    ODE (Eqs. 4.3, 5.6) integrated through 1.5 s of constant-velocity sliding from the isometric state: its
+    fixed point must be steady_state's x_bar and N_s, and its external tension steady_state's plus the viscous
+    A46 v (0.67 pN ms/nm). Tolerances: x_bar to the solver's tolerance (1e-6); N_s relaxes at a rate F + G
+    that is slowest at pCa 6 (measured: 0.2 % off after 400 ms, 7e-9 after 1.5 s), so 1e-6."""
+    from powerstroke.protocols.schema import Hold, Protocol, Ramp
+    from powerstroke.simulation import simulate
 
-    conditions = {"pca": 4.5, "atp_mM": THESIS.atp_ref, "sarcomere_length_um": 2.1, **conditions}
-    c = build_constants(THESIS, **conditions)
-    v = np.array([-2.0, -0.3, 0.0, 1e-4, THESIS.A66, 0.02, 0.5, 2.0, 0.99 * c.v_peak])
-    s = steady_state(v, **conditions)
-    for i, u in enumerate(v):
-        assert s.theta_dot[i] == pytest.approx(python_function(theta_ss)(u, c), rel=1e-12, abs=1e-15)
-        assert s.x_bar[i] == pytest.approx(python_function(x_ss)(u, c), rel=1e-12)
-        assert s.N_s[i] == pytest.approx(steady_bridges(u, c), rel=1e-12)
+    r = simulate(Protocol(steps=(Hold(200.0), Ramp(v, 1500.0)), **conditions), THESIS)
+    s = steady_state([v], **conditions)
+    assert r.stats.get("slack_entries", 0) == 0
+    assert r.x_bar[-1] == pytest.approx(s.x_bar[0], rel=1e-6)
+    assert r.N_s[-1] == pytest.approx(s.N_s[0], rel=1e-6)
+    assert r.tension[-1] == pytest.approx(s.tension[0] + 0.67 * v, rel=1e-6)
 
 
 def test_steady_state_keeps_the_shape_of_its_velocities():
