@@ -2,6 +2,7 @@
 exactly once in its file and its tests exist. Cheap (no mutant is run here; the run itself is on demand)."""
 
 import importlib.util
+import sys
 from pathlib import Path
 
 ROOT = Path(__file__).parent.parent
@@ -10,6 +11,7 @@ ROOT = Path(__file__).parent.parent
 def _mutate():
     spec = importlib.util.spec_from_file_location("mutate", ROOT / "tools" / "mutate.py")
     module = importlib.util.module_from_spec(spec)
+    sys.modules["mutate"] = module  # dataclasses look their module up while the class is made
     spec.loader.exec_module(module)
     return module
 
