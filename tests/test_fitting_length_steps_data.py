@@ -93,7 +93,38 @@ def test_the_example_file_is_what_its_comments_say():
         assert (round(step["T1"], 4), round(step["T2"], 4)) == (t1, t2), f"{a:g} nm: regenerate the example"
 
 
+ROUNDING_SD = 1e-4 / math.sqrt(12)  #: [T0] the SD of a value rounded to 4 decimals (uniform on +-5e-5)
+
+
+def _jacobian(data, names):
+    """dT/dp of the file's 18 values (T1s, then T2s) at EXAMPLE_SET, by central differences (0.5 ms^2 in A94,
+    1e-3 of A95_low: the curve is smooth on these scales, the truncation error far below the rounding)."""
+    def values(p):
+        rows = [length_step(float(a), float(d), params=p)[0] for a, d in zip(data.amplitude, data.duration)]
+        return np.array([r["T1"] for r in rows] + [r["T2"] for r in rows])
+
+    steps = {"A94": 0.5, "A95_low": 1e-3 * EXAMPLE_SET.A95_low}
+    return np.column_stack([(values(EXAMPLE_SET.replace(**{n: getattr(EXAMPLE_SET, n) + steps[n]}))
+                             - values(EXAMPLE_SET.replace(**{n: getattr(EXAMPLE_SET, n) - steps[n]}))) / (2 * steps[n])
+                            for n in names])
+
+
+def _rounding_sd(data, names):
+    """The SD of each least-squares estimate that rounding the file's values causes: ROUNDING_SD sqrt(diag
+    (J^T J)^-1) (linearised least squares; the estimates move by (J^T J)^-1 J^T e for rounding errors e)."""
+    J = _jacobian(data, names)
+    return dict(zip(names, ROUNDING_SD * np.sqrt(np.diag(np.linalg.inv(J.T @ J)))))
+
+
+def _rounding_bound_a94(data):
+    """The bound on the A94 estimate's error that rounding T1, T2 to 4 decimals allows (see the caller)."""
+    J = _jacobian(data, ("A94",))[:, 0]
+    worst = 5e-5 * np.sum(np.abs(J)) / np.sum(J ** 2)
+    return min(4 * _rounding_sd(data, ("A94",))["A94"], worst)
+
+
 def test_cli_fits_the_example_file(tmp_path, capsys):
+    data = read_user_csv(EXAMPLE, kind="length-steps")
     out = tmp_path / "fits"
     held = _set_options(EXAMPLE_SET.replace(A94=EXAMPLE_BASE.A94))  # A92, A95_low as the file was made
     assert main(["fit", "length-steps", "--data", str(EXAMPLE), "--fit", "A94", "--out", str(out), *held]) == 0
@@ -101,9 +132,11 @@ def test_cli_fits_the_example_file(tmp_path, capsys):
     summary = json.loads((out / "fit_length-steps.json").read_text())
     assert summary["data"] == str(EXAMPLE) and summary["converged"]
     assert summary["parameters"][0]["start"] == pytest.approx(EXAMPLE_BASE.A94, rel=1e-12)
-    # only the file's rounding to 4 decimals moves the estimate: measured +0.03 % (1.1 SE), bounded
-    # here by 0.3 %
-    assert summary["parameters"][0]["estimate"] == pytest.approx(EXAMPLE_SET.A94, rel=3e-3)
+    # only the file's rounding to 4 decimals moves the estimate. Derived bound, not a measured one: each of the
+    # 18 values carries a rounding error uniform on +-5e-5 T0 (SD 1e-4/sqrt(12)); a one-parameter least-squares
+    # estimate moves by sum(J_i e_i) / sum(J_i^2), whose SD is that SD / |J|, J = dT/dA94 by a central
+    # difference here; 4 SD bound it (the errors are bounded, so also |sum J e| <= 5e-5 sum |J|: the smaller)
+    assert summary["parameters"][0]["estimate"] == pytest.approx(EXAMPLE_SET.A94, abs=_rounding_bound_a94(data))
     assert len(summary["residuals"]["x"]) == 18  # 9 steps, T1 and T2 each
     for name in ("residuals_length-steps.csv", "residuals_length-steps.png", "parameters_length-steps.toml"):
         assert (out / name).stat().st_size > 0
@@ -113,10 +146,12 @@ def test_cli_fits_the_lengthening_constants_by_default(capsys):
     assert main(["fit", "length-steps", "--data", str(EXAMPLE), *_set_options(EXAMPLE_BASE)]) == 0
     rows = {line.split()[0]: line.split() for line in capsys.readouterr().out.splitlines() if line[:1] == "A"}
     assert tuple(rows) == CURVE_DEFAULT
-    # from the adopted constants both come back: A94 (measured +0.03 %) and A95_low (-0.3 %, the
-    # file's rounding on a weaker sensitivity); 1% and 2% leave margin
-    assert float(rows["A94"][2]) == pytest.approx(EXAMPLE_SET.A94, rel=1e-2)
-    assert float(rows["A95_low"][2]) == pytest.approx(EXAMPLE_SET.A95_low, rel=2e-2)
+    # from the adopted constants both come back to within what the file's rounding allows (4 SD of
+    # _rounding_sd, derived) plus the table's 5 significant digits (5e-5 relative)
+    sd = _rounding_sd(read_user_csv(EXAMPLE, kind="length-steps"), ("A94", "A95_low"))
+    for name in ("A94", "A95_low"):
+        truth = getattr(EXAMPLE_SET, name)
+        assert float(rows[name][2]) == pytest.approx(truth, abs=4 * sd[name] + 5e-5 * truth), name
 
 
 # --------------------------------------------------------------------------------------------
