@@ -91,6 +91,13 @@ def test_timeseries_start_and_end_of_a_tetanus_in_their_units(tetanus):
     # N_s rises toward Z F/(F+G) with rate F + G = 9.52/s: after 500 ms within 1 % of it
     assert last["N_s [bridges]"] == pytest.approx(N_S, rel=0.01)
     assert last["tension [pN]"] == pytest.approx(T0 * last["N_s [bridges]"] / N_S0, rel=5e-4)
+    # the isometric ATP rate is (E0 - c1) / e = 0.0375 T0 V_m / e (Eq. 4.26, Hill 1964's 0.0375) = 551.6/s at
+    # the steady N_s, and the energy rate E0 (0.4 + 0.6 N_s / N_s_steady) (40 % activation heat, Sec. 4.5.2):
+    # both scale with the bridges cycling, N_s / N_S here (1e-3: the 500 ms point is 1 % short of steady)
+    cycling = last["N_s [bridges]"] / N_S
+    assert last["ATP rate [1/s]"] == pytest.approx(0.0375 * T0 * V_M / 64.2 * 1e3 * cycling, rel=1e-3)
+    assert last["energy rate [pN*nm/ms]"] == pytest.approx(E0 * (0.4 + 0.6 * cycling), rel=1e-3)
+    assert last["heat rate [pN*nm/ms]"] == last["energy rate [pN*nm/ms]"]  # no work while isometric
     for r in (first, last):
         assert r["tension [T0]"] == pytest.approx(r["tension [pN]"] / T0, rel=1e-4, abs=1e-8)
         assert r["energy rate [E0]"] == pytest.approx(r["energy rate [pN*nm/ms]"] / E0, rel=1e-4)
@@ -135,6 +142,9 @@ def test_timeseries_length_and_velocity_of_a_release_in_their_units(release):
     fast = max(release, key=lambda r: abs(r["velocity [um/s]"]))
     assert abs(fast["power [pN*nm/ms]"]) == pytest.approx(abs(fast["tension [pN]"] * fast["velocity [um/s]"]),
                                                           rel=0.01)
+    # heat rate = energy rate - power (first law; each column rounded to 6 digits)
+    assert fast["heat rate [pN*nm/ms]"] == pytest.approx(fast["energy rate [pN*nm/ms]"] - fast["power [pN*nm/ms]"],
+                                                         rel=1e-4)
 
 
 def test_steps_csv_columns_in_their_units(tmp_path, release):
