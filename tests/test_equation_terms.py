@@ -29,7 +29,7 @@ def test_eq_5_10_a94_term_where_it_acts(v_a):
     moves by exactly A94 v. Above x_bar_0 + blend, phi is Eq. 5.10 alone (smoothstep = 1). Rounding only."""
     c0 = build_constants(THESIS)
     c1 = c0._replace(A94=27.04)
-    x, th = c0.x_0 + 1.5, 2.0e-3  # rad/ms, a lagging head (theta_dot below A43)
+    x, th = c0.x_0 + 1.5, 2.0e-3  # Eq. 5.10 alone (x_bar_0 + 1.5 nm); rad/ms, a head lagging A43
     for fn in (lambda c: lengthening(x, th, v_a, c.A95_low, c.A96_low, c), lambda c: phi_py(x, th, v_a, c)):
         assert fn(c1) - fn(c0) == pytest.approx(27.04 * v_a, rel=1e-9)
 
@@ -93,3 +93,37 @@ def test_hill_1964_energy_rate_closed_form():
     assert hill_tension(u) == pytest.approx(0.5, rel=1e-12)
     assert hill_energy_rate(u) == pytest.approx(0.0625 + (0.16 + 0.18 * 0.5 + 0.5) * u, rel=1e-12)
     assert hill_energy_rate(0.0) == pytest.approx(0.0625, rel=1e-12)  # isometric: E0 alone
+
+
+def _terms_5_9(x, th, v, c):
+    """Eq. 5.9 as printed, term by term (theta_dot in rad/s in the A85 exponent, decoding record section 8)."""
+    return {"A83": c.A83 * th * (1 - math.exp(-c.A87 * v * v)) / x, "A84": c.A84 * v,
+            "A85": c.A85 * math.exp(-c.A86 * x * th * 1e3)}
+
+
+def _terms_5_10(x, th, v, c):
+    """Eq. 5.10 as printed, term by term, with the x_bar_0 < x_bar < 9 nm pair (A95_low, A96_low)."""
+    g = math.exp(-c.A93 * v * v)
+    return {"A92": c.A92 * (c.A43 - th) * x * (1 - g), "A94": c.A94 * v,
+            "A95_low": -c.A95_low * g * (c.A43 - th) / (c.A96_low + th)}
+
+
+@pytest.mark.parametrize("name", ["A83", "A84", "A85"])
+def test_eq_5_9_each_term_is_the_printed_one(name):
+    """Each term of Eq. 5.9 is the change of phi when its constant is set to 0 (A85 at -1 nm ms, so that it
+    shows), at x = 0.5 nm, theta_dot = 0.05 rad/ms, v = -0.4 nm/ms (shortening, all three terms non-zero)."""
+    c = build_constants(THESIS)._replace(A85=-1.0)
+    x, th, v = 0.5, 0.05, -0.4
+    moved = shortening(x, th, v, c) - shortening(x, th, v, c._replace(**{name: 0.0}))
+    assert moved == pytest.approx(_terms_5_9(x, th, v, c)[name], rel=1e-9)
+
+
+@pytest.mark.parametrize("name", ["A92", "A94", "A95_low"])
+def test_eq_5_10_each_term_is_the_printed_one(name):
+    """Each term of Eq. 5.10 is the change of phi when its constant is set to 0 (A94 at the printed 27.04),
+    at 8.5 nm (Eq. 5.10 alone, beyond x_bar_0 + PHI_BLEND/2, and the low pair, below 9 nm - PHI_BLEND/2),
+    theta_dot = 0.002 rad/ms, v = 0.01 nm/ms (the gate e^{-A93 v^2} = 0.37: gated and ungated terms act)."""
+    c = build_constants(THESIS)._replace(A94=27.04)
+    x, th, v = 8.5, 0.002, 0.01
+    moved = phi_py(x, th, v, c) - phi_py(x, th, v, c._replace(**{name: 0.0}))
+    assert moved == pytest.approx(_terms_5_10(x, th, v, c)[name], rel=1e-9)
