@@ -9,6 +9,7 @@ N_am0 = 102, A43 = 2.744 rad/s, A41 = 0.12895 rad/ms, A46 = 0.67 pN ms/nm, E0 = 
 N_s0 = 17.1 nm x 449.7 pN x 0.3927 / (0.6 x 64.2 pN nm) (Eq. 4.38 from its printed inputs)."""
 
 import csv
+import math
 
 import numpy as np
 import pytest
@@ -148,7 +149,7 @@ def test_timeseries_length_and_velocity_of_a_release_in_their_units(release):
 
 
 def test_steps_csv_columns_in_their_units(tmp_path, release):
-    """T1/T0 of `powerstroke steps` for the same -4 nm, 0.2 ms step = the run's minimum tension [pN] during
+    """Each column of the steps CSV read independently from the run's time series of the same step. T1/T0 of `powerstroke steps` for the same -4 nm, 0.2 ms step = the run's minimum tension [pN] during
     the step over its isometric tension [pN] before it (T1 is the step's extreme, "T0" the step's isometric
     tension, experiments.length_step). The run steps after 400 ms of tetanus (N_s 2 % short of steady), the
     command from the steady state: the ratio does not depend on N_s to first order (T = k N_s x_bar and N_s
@@ -160,5 +161,19 @@ def test_steps_csv_columns_in_their_units(tmp_path, release):
     in_step = [s for s in release if 400 <= s["time [ms]"] <= 400.2 + 1e-9]
     before = max((s for s in release if s["time [ms]"] <= 400), key=lambda s: s["time [ms]"])
     assert r["T1/T0"] == pytest.approx(min(s["tension [pN]"] for s in in_step) / before["tension [pN]"], rel=0.005)
-    # phase 2 lasts 2-5 ms in the experiments (the example's comment, FHS 1977): a duration in s or us is not
-    assert 0.5 < r["phase 2 [ms]"] < 10
+    # phase 2 [ms], read here from the run's x_bar [nm] and time [ms] columns as Sec. 5.2 defines it: from the
+    # step's end until x_bar is back within 0.15 nm of its isometric value (the value before the step), the
+    # crossing interpolated linearly. x_bar's equation (Eq. 5.6) does not involve N_s, so the run's 400 ms
+    # tetanus and the command's steady start give the same x_bar; 1e-3 for the sampling of the trace
+    x0 = before["x_bar [nm]"]
+    after = [s for s in release if s["time [ms]"] >= 400.2 - 1e-9]
+    for a, b in zip(after, after[1:]):
+        if abs(b["x_bar [nm]"] - x0) <= 0.15:
+            edge = x0 + math.copysign(0.15, a["x_bar [nm]"] - x0)
+            w = (edge - a["x_bar [nm]"]) / (b["x_bar [nm]"] - a["x_bar [nm]"])
+            t_back = a["time [ms]"] + w * (b["time [ms]"] - a["time [ms]"])
+            T2 = (a["tension [pN]"] + w * (b["tension [pN]"] - a["tension [pN]"])) / before["tension [pN]"]
+            break
+    assert r["phase 2 [ms]"] == pytest.approx(t_back - 400.2, rel=1e-3), (r["phase 2 [ms]"], t_back - 400.2)
+    assert 2 <= r["phase 2 [ms]"] <= 5  # and inside FHS 1977's 2-5 ms, as the example's comment says
+    assert r["T2/T0"] == pytest.approx(T2, rel=0.005)  # T2 = the tension then, relative as T1 (0.5 % as T1)
