@@ -70,6 +70,13 @@ def test_steady_csv_shortening_row_in_its_units(steady):
     assert r["tension [pN]"] - r["external_tension [pN]"] == pytest.approx(A46 * 1.0, abs=2e-4)
     assert r["tension [T0]"] == pytest.approx(r["tension [pN]"] / T0, rel=1e-5)
     assert r["energy_rate [E0]"] == pytest.approx(r["energy_rate [pN*nm/ms]"] / E0, rel=1e-5)
+    # Eqs. 4.43-4.44 in SI with the printed constants (A10 = -17.77e6 1/m, A11 = -6.3e12 s/m^2, A13 = -1.042e6
+    # s/m, A14 = -20.857e6 1/m, A16 = 6.2e4 s/m, A17 = 1 1/s) at v = -1e-6 m/s: F = 12.47/1.438, G = 21.857/0.081
+    v = -1e-6
+    F = ((-6.3e12 * v - 17.77e6) * v + 1) / (-1.042e6 * v + 0.396)
+    G = (-20.857e6 * v + 1) / (6.2e4 * v + 0.143)
+    assert r["F [1/s]"] == pytest.approx(F, rel=1e-5)
+    assert r["G [1/s]"] == pytest.approx(G, rel=1e-5)
 
 
 @pytest.fixture(scope="module")
