@@ -271,7 +271,10 @@ def run_tests(tree: Path, env: dict, tests, timeout: float) -> tuple[str, float,
     except BaseException:
         os.killpg(proc.pid, signal.SIGKILL)
         raise
-    tail = "\n".join(out.decode(errors="replace").strip().splitlines()[-3:])
+    lines = out.decode(errors="replace").strip().splitlines()
+    # the test that failed first (pytest -x: the only one), for the report's "killed by"
+    failed = [ln.split()[1] for ln in lines if ln.startswith(("FAILED ", "ERROR ")) and len(ln.split()) > 1]
+    tail = failed[0] if failed else "\n".join(lines[-3:])
     status = {0: "pass", 1: "fail", 2: "fail", 3: "fail"}.get(proc.returncode, "error")
     return status, time.monotonic() - start, tail
 
@@ -327,7 +330,7 @@ def main(argv=None) -> int:
         results = []
         for m in chosen:
             if m.tests in red:
-                results.append((m, "unjudged (baseline red)", 0.0))
+                results.append((m, "unjudged (baseline red)", 0.0, ""))
                 print(f"{'unjudged':17s} {m.id:34s}  its tests fail unmutated", flush=True)
                 continue
             original = apply(tree, m)
@@ -338,16 +341,17 @@ def main(argv=None) -> int:
             verdict = {"fail": "killed", "timeout": "killed (timeout)", "pass": "survived"}.get(status, "error")
             if m.equivalent:
                 verdict += " (equivalent)"
-            results.append((m, verdict, seconds))
-            print(f"{verdict:17s} {m.id:34s} {seconds:5.0f} s  {m.why}", flush=True)
+            by = tail if status == "fail" and "\n" not in tail else ""
+            results.append((m, verdict, seconds, by))
+            print(f"{verdict:17s} {m.id:34s} {seconds:5.0f} s  {by or m.why}", flush=True)
     judged = [r for r in results if not r[0].equivalent and not r[1].startswith("unjudged")]
     killed = sum(r[1].startswith("killed") for r in judged)
     print(f"\nscore: {killed}/{len(judged)} killed" + (f", {len(results) - len(judged)} equivalent or unjudged"
                                                         if len(judged) < len(results) else ""))
     if args.markdown:
-        lines = ["| mutation | file | result | planted | why |", "| --- | --- | --- | --- | --- |"]
-        lines += [f"| `{m.id}` | {m.file} | {v} | {m.planted} | {m.why}{' — ' + m.equivalent if m.equivalent else ''} |"
-                  for m, v, _ in results]
+        lines = ["| mutation | file | result | killed by | planted | the bug |", "| --- | --- | --- | --- | --- | --- |"]
+        lines += [f"| `{m.id}` | {m.file} | {v} | {'`' + by + '`' if by else ''} | {m.planted} | "
+                  f"{m.why}{' — equivalent: ' + m.equivalent if m.equivalent else ''} |" for m, v, _, by in results]
         Path(args.markdown).write_text("\n".join(lines) + f"\n\nScore: {killed}/{len(judged)} killed.\n")
     return 0 if killed == len(judged) else 1
 
