@@ -127,3 +127,21 @@ def test_eq_5_10_each_term_is_the_printed_one(name):
     x, th, v = 8.5, 0.002, 0.01
     moved = phi_py(x, th, v, c) - phi_py(x, th, v, c._replace(**{name: 0.0}))
     assert moved == pytest.approx(_terms_5_10(x, th, v, c)[name], rel=1e-9)
+
+
+@pytest.mark.parametrize("dx, v_a", [(-1.0, -0.5), (0.5, 0.2)])
+def test_eq_5_5_reduces_g_by_its_gated_bracket(dx, v_a):
+    """Eq. 5.5: G = G_steady / (1 + e^{A90 (A91 - v_a^2)} bracket^2). Off the steady curve (x_bar_0 + dx at v_a)
+    G is below G_steady (the gate switched off, A90 = -1e3: e^-750 = 0), and changing A90 alone changes
+    1/(G/G_steady) - 1 by exactly the ratio of the two gates as printed (A91 = 1 ms^2/nm^2, reference
+    temperature: v_a in reference units). Rounding only."""
+    from powerstroke.model.transient import derivatives
+
+    d = python_function(derivatives)
+    c = build_constants(THESIS)
+    x = c.x_0 + dx
+    steady = d(x, 50.0, v_a, c._replace(A90=-1e3)).G
+    r0, r1 = d(x, 50.0, v_a, c).G / steady, d(x, 50.0, v_a, c._replace(A90=1.5 * c.A90)).G / steady
+    assert 0 < r1 < r0 < 1
+    gates = math.exp((1.5 * c.A90 - c.A90) * (c.A91 - v_a * v_a))
+    assert (1 / r1 - 1) / (1 / r0 - 1) == pytest.approx(gates, rel=1e-6)

@@ -141,7 +141,7 @@ MUTATIONS = (
              "G = G_steady / (1.0 + gate * bracket * bracket)",
              "G = G_steady * (1.0 + gate * bracket * bracket)",
              "Eq. 5.5's reduction of G during a transient turned into an increase",
-             (TRANSIENTS, "tests/test_dynamics.py", "tests/test_fitting_length_steps_data.py")),
+             (TERMS, TRANSIENTS, "tests/test_dynamics.py", "tests/test_fitting_length_steps_data.py")),
     Mutation("hill_1938_a", "analysis/hill.py",
              "return HILL_A * (1 + HILL_A) / (u + HILL_A) - HILL_A",
              "return HILL_A * (1 + HILL_A) / (u + HILL_A) - 1",
