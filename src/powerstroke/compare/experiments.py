@@ -187,9 +187,11 @@ def length_steps(model, params) -> Outcome:
     o = Outcome()
     value, tol, source = fhs_feature("t1_zero_release", STEP_MS)
     t1_zero = _crossing(a_r, [t for _, t, _ in releases], T1_FLOOR, lambda a: step(a)["T1"])
+    described = [a for a, t, _ in releases if math.isfinite(t)]  # releases inside the model's domain
+    beyond = (f"; larger releases leave {model.name}'s domain" if len(described) < len(releases) else "")
     o.metrics.append(Metric(f"release where T1 falls to {T1_FLOOR:g} T0", t1_zero, value, "nm", source,
                             "" if math.isfinite(t1_zero) else f"T1 stays above {T1_FLOOR:g} T0 up to the "
-                            f"ladder's largest release ({-min(LADDER_NM):g} nm)"))
+                            f"largest release the model describes ({-min(described, default=0.0):g} nm){beyond}"))
     by = dict(zip(LADDER_NM, zip(T1, T2, phase2)))
     no_phase2 = not math.isfinite(by[-2.0][2])
     value, tol, source = fhs_feature("t2_zero_release", STEP_MS)
