@@ -140,7 +140,11 @@ def test_history_dependence_is_nil_in_a_model_without_history():
     from powerstroke.lab import history
 
     o = history.run("hill")
-    assert np.max(np.abs(o.rows[:, 4])) < 1e-6
+    described = np.isfinite(o.rows[:, 4])
+    assert described.sum() >= 6 and np.max(np.abs(o.rows[described, 4])) < 1e-6
+    # a point the model does not describe (shortening at 2 um/s, near its V_max of 2.1, takes its tension below
+    # zero: Model.domain) is NaN with its reason, not a number
+    assert len(o.analysis["outside_the_model"]) == (~described).sum()
 
 
 def test_calcium_trace_settles_on_chapter_4s_force_pca(tmp_path):

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..errors import OutsideModelError
 from ..models import get_model
 from ..models.base import Model, ModelCannot
 from ..protocols.limits import MAX_SPEED_NM_MS, MAX_TRACE_LENGTH_NM
@@ -56,19 +57,25 @@ def run(model="thesis", params=None, **options) -> Outcome:
                           f"isometric control at the final length needs")
     if "length" not in m.controls:
         raise ModelCannot(f"history: the {m.name} model cannot follow length control")
-    rows = []
+    rows, outside = [], []
     for s in o["speeds"]:
         for a in o["amplitudes"]:
             ramp = Ramp(velocity=np.sign(a) * s, duration=abs(a) / s)
             test = Protocol(steps=(Activate(duration=o["activate_ms"]), ramp, Hold(duration=o["hold_ms"])), name="history")
             control = Protocol(steps=(Activate(duration=1.0), ramp, Activate(duration=o["activate_ms"] + o["hold_ms"])),
                                name="isometric at the final length")
-            rt, rc = simulate(test, params, model=m), simulate(control, params, model=m)
+            try:
+                rt, rc = simulate(test, params, model=m), simulate(control, params, model=m)
+            except OutsideModelError as err:  # this point leaves the model's domain: NaN, and the reason
+                rows.append([a, s, np.nan, np.nan, np.nan])
+                outside.append(f"{a:g} nm at {s:g} um/s: {err}")
+                continue
             force, iso = _read(rt, test.duration, o["read_ms"]), _read(rc, control.duration, o["read_ms"])
             rows.append([a, s, force, iso, force / iso - 1])
     rows = np.array(rows)
     columns = ["amplitude [nm]", "speed [um/s]", "force [T0]", "isometric_at_final_length [T0]", "enhancement [1]"]
     result = {"model": m.name, "protocol": o, "points": [dict(zip(columns, row)) for row in rows.tolist()],
+              "outside_the_model": outside,
               "enhancement_note": "force / isometric force at the final length - 1: > 0 after stretch is force "
                                   "enhancement, < 0 after shortening is force depression"}
 
