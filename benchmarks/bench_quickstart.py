@@ -4,8 +4,8 @@
 
 Clones this checkout's HEAD into a temporary folder, makes a new virtual environment there and an empty cache
 folder (XDG_CACHE_HOME: pip downloads every package again, numba compiles every engine), then times
-``pip install ".[test]"``, ``powerstroke reproduce --out results`` and ``python -m pytest``, each as the README
-gives it. Prints the three times; the README quotes them with the date and the machine's load.
+``pip install ".[test]"``, ``powerstroke reproduce --out results`` (and once more, warm) and ``python -m pytest``,
+each as the README gives it. Prints the three times; the README quotes them with the date and the machine's load.
 """
 
 from __future__ import annotations
@@ -36,8 +36,10 @@ def main() -> None:
         env.update(PATH=f"{bin_dir}{os.pathsep}{env.get('PATH', '')}", XDG_CACHE_HOME=str(Path(tmp) / "cache"))
         install = timed([str(bin_dir / "pip"), "install", "-q", ".[test]"], clone, env)
         reproduce = timed([str(bin_dir / "powerstroke"), "reproduce", "--out", "results"], clone, env)
+        again = timed([str(bin_dir / "powerstroke"), "reproduce", "--out", "results2"], clone, env)
         print(f"install (pip install \".[test]\"): {install:.0f} s")
         print(f"first command's reproduce, new environment (numba compiles): {reproduce:.0f} s")
+        print(f"reproduce again (numba's cache warm): {again:.0f} s")
         if "--skip-tests" not in sys.argv:
             tests = timed([str(bin_dir / "python"), "-m", "pytest", "-q"], clone, env)
             print(f"test suite (python -m pytest): {tests:.0f} s")

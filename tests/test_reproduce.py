@@ -13,9 +13,9 @@ from powerstroke.errors import NumericalError
 from powerstroke.figures import catalog
 from powerstroke.report import reproduce
 from powerstroke.parameters import PARAMETER_SETS
-from powerstroke.report.checktable import PER_SET, check_rows, columns, counted, status, summary_lines
+from powerstroke.report.checktable import PER_SET, columns, counted
 from powerstroke.report.html import IDENTITY_NOTE
-from powerstroke.validation import ALL_CHECKS, run_checks
+from powerstroke.validation import ALL_CHECKS
 
 THESIS_FIGURES = [f"4.{i}" for i in range(2, 9)] + [f"5.{i}" for i in range(1, 13)]
 
@@ -43,38 +43,64 @@ def test_every_figure_is_written_with_its_csv(full_run):
     assert (out / "report.html").exists() and (out / "thesis-decoding.md").stat().st_size > 1000
 
 
-@pytest.fixture(scope="module")
-def fresh(full_run):
-    """The checks run again here under each parameter set, independently of the report."""
-    return {name: run_checks(p, checks=ALL_CHECKS) for name, p in PARAMETER_SETS.items()}
+def _written(out):
+    with open(out / "checks.csv", newline="") as fh:
+        reader = csv.DictReader(fh)
+        return tuple(reader.fieldnames), list(reader)
 
 
-def test_report_table_is_the_validation_list(full_run, fresh):
-    """The report renders every check once under each set, with the status `run_checks` gives it here; its
-    summary counts, per set, the thesis's predictions and data apart from the identities and fitted
-    quantities, and neither with the checks of a section beyond the thesis (Check.section)."""
+#: checks whose value a closed form gives from printed inputs, computed here and not by the package (issue 29:
+#: the report was compared with a second run of the same run_checks): claim -> (value, tolerance, why)
+CLOSED_FORMS = {
+    "A41 [rad/ms]": (1.05 * 2.1 / (19.0 * 0.9), 1e-12, "zero tension at 1.05 V_m: 1.05 V_m / (l mean cos), Eq. 4.25"),
+    "c_r0 (Eq. 4.36 from steady x_bar)": (0.6, 1e-9, "the printed input, returned by Eqs. 4.23, 4.36-4.38"),
+    "T_am0 [ms] (cycle closes, Eq. 4.29)": (185.0, 1e-7, "the printed T_am0 that c2 is derived to return"),
+    "tension at -1.05 V_m [T0]": (0.0, 1e-9, "x_bar of Eq. 4.23 is 0 at theta_dot = A41"),
+    "pCa of half-maximal force within Brandt's 5.5-6.5": (6.29, 1e-6, "A22 of Eq. 4.12"),
+    "Hill coefficient of force-pCa within Brandt's 1-6": (4.0, 1e-3, "A21 of Eq. 4.12 (a central difference)"),
+}
+
+
+def test_report_table_is_the_validation_list(full_run):
+    """The report renders every check once under each set (ALL_CHECKS' names, in order); checks.csv's values of
+    the checks a closed form gives are that form's, computed here; and the summary counts, per set, the
+    thesis's predictions and data as checks.csv's rows have them, apart from the identities and fitted
+    quantities and from the checks of a section beyond the thesis."""
     out, r = full_run
     assert list(r.results) == list(PARAMETER_SETS)
+    _, written = _written(out)
+    assert [w["claim"] for w in written] == [c.name for c in ALL_CHECKS]
+    by_claim = {w["claim"]: w for w in written}
+    for claim, (value, tol, why) in CLOSED_FORMS.items():
+        for name in PARAMETER_SETS:
+            assert float(by_claim[claim][f"model:{name}"]) == pytest.approx(value, abs=tol), (claim, name, why)
     text = (out / "report.html").read_text()
-    for name, results in fresh.items():
-        assert [x.check.name for x in r.results[name]] == [c.name for c in ALL_CHECKS]
-        assert [status(x) for x in r.results[name]] == [status(x) for x in results]
+    for name in PARAMETER_SETS:
         numbers = re.search(f"<b>{name}</b>: predictions and data <b>(\\d+)</b> pass, <b>(\\d+)</b> fail, "
                             f"<b>(\\d+)</b> are known failures", text)
-        statuses = [status(x) for x in results if x.kind in ("prediction", "data") and not x.check.section]
-        assert tuple(map(int, numbers.groups())) == tuple(statuses.count(s) for s in ("pass", "fail", "known")), name
+        thesis = [w for w in written if not w["section"] and w[f"kind:{name}"] in ("prediction", "data")]
+        assert tuple(map(int, numbers.groups())) == tuple(
+            sum(w[f"status:{name}"] == word for w in thesis) for word in ("pass", "fail", "known failure")), name
     for number in THESIS_FIGURES:
         assert f"id='fig{number}'" in text
 
 
-def test_one_count_everywhere(full_run, fresh, capsys):
-    """The CLI's closing lines are the counts of the rows made here, thesis and beyond apart; the README
-    quotes the same lines (so that its numbers are today's)."""
+def test_one_count_everywhere(full_run):
+    """The CLI's closing lines are the counts of checks.csv's rows, thesis and beyond apart (counted here from the
+    file); the README quotes the same lines (so that its numbers are today's)."""
     out, r = full_run
-    lines = summary_lines(check_rows(fresh))
-    assert r.summary() == lines
-    assert any(line.startswith("thesis-printed, thesis:") for line in lines)
-    assert any(line.startswith("thesis-reidentified, beyond the thesis:") for line in lines)
+    _, written = _written(out)
+    lines = r.summary()
+    for name in PARAMETER_SETS:
+        for where, part in (("thesis", [w for w in written if not w["section"]]),
+                            ("beyond the thesis", [w for w in written if w["section"]])):
+            counted_here = [w for w in part if w[f"kind:{name}"] in ("prediction", "data")]
+            n = {word: sum(w[f"status:{name}"] == word for w in counted_here)
+                 for word in ("pass", "fail", "known failure", "unexpected pass")}
+            line = next(x for x in lines if x.startswith(f"{name}, {where}:"))
+            assert line.startswith(f"{name}, {where}: predictions and data {n['pass']} pass, {n['fail']} fail, "
+                                   f"{n['known failure']} known failures, {n['unexpected pass']} known failures "
+                                   "now pass;"), line
     readme = (Path(__file__).resolve().parents[1] / "README.md").read_text()
     for line in lines:
         assert line in readme, line
@@ -94,17 +120,14 @@ def test_identities_and_fitted_are_tabulated_apart(full_run):
                 assert (not counts) == (0 <= split < at), name
 
 
-def test_checks_csv_is_the_same_table(full_run, fresh):
-    """checks.csv holds one row per check, with each set's columns, equal to the rows made from run_checks'
-    results here."""
-    out, _ = full_run
-    with open(out / "checks.csv", newline="") as fh:
-        reader = csv.DictReader(fh)
-        assert tuple(reader.fieldnames) == columns(PARAMETER_SETS)
-        written = list(reader)
-    expected = check_rows(fresh)
-    assert len(written) == len(expected) == len(ALL_CHECKS)
-    for got, want in zip(written, expected):
+def test_checks_csv_is_the_same_table(full_run):
+    """checks.csv holds one row per check, with each set's columns, and reads back to the rows the report was
+    made from (floats at full precision)."""
+    out, r = full_run
+    fields, written = _written(out)
+    assert fields == columns(PARAMETER_SETS)
+    assert len(written) == len(r.rows) == len(ALL_CHECKS)
+    for got, want in zip(written, r.rows):
         flat = {k: v for k, v in want.items() if k != "sets"}
         flat.update({f"{f}:{n}": s[f] for n, s in want["sets"].items() for f in PER_SET})
         for key, value in flat.items():

@@ -172,8 +172,8 @@ MUTATIONS = (
              equivalent="units.INTERNAL is read by no code: it documents the internal system, and each parameter's "
                         "Spec carries its own unit (the conversions are mutated below)"),
     Mutation("to_internal_without_conversion", "units.py",
-             'return float(quantity.to(unit or "").magnitude)',
-             "return float(quantity.magnitude)",
+             'return float(ureg.Quantity(value, units).to(unit or "").magnitude)',
+             "return float(ureg.Quantity(value, units).magnitude)",
              "a user's quantity taken at its magnitude (right for um/s, which is nm/ms; wrong for N*s/m)",
              ("tests/test_parameters.py",)),
     Mutation("from_quantity_strips_magnitude", "units.py",
