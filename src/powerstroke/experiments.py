@@ -97,7 +97,8 @@ def step_ladder(amplitudes_nm, duration_ms: float, recovery_ms: float = 40.0, te
     rows = []
     for amplitude in amplitudes_nm:
         try:
-            duration = (floor_safe_duration(float(amplitude), float(duration_ms), params) if above_floor
+            duration = (floor_safe_duration(float(amplitude), float(duration_ms), params,
+                                            temperature_C=temperature_C, model=model) if above_floor
                         else float(duration_ms))
             d, r = length_step(float(amplitude), duration, float(recovery_ms), temperature_C, params, engine,
                                model)
@@ -133,14 +134,16 @@ FLOOR_SAFE_RTOL = 1e-3  #: the relative precision of floor_safe_duration's bisec
 
 @lru_cache(maxsize=CACHE_SIZE)
 def floor_safe_duration(amplitude_nm: float, duration_ms: float, params: ParameterSet | None = None,
-                        floor_reading: str = "slack") -> float:
+                        floor_reading: str = "slack", temperature_C: float | None = None,
+                        model: str | None = None) -> float:
     """The shortest duration [ms], at least ``duration_ms``, of a step of ``amplitude_nm`` whose tension stays
     above the floor: line 1304's 'the duration for a given length change was made sufficiently long that muscle
     tension always remained greater than a small tension (one percent of isometric tension)'. A stretch, or a
     release that stays above the floor in ``duration_ms``, keeps it; otherwise the boundary is bisected (T1
     rises with the duration of a release) to FLOOR_SAFE_RTOL and its upper end returned."""
     floor = Protocol.tension_floor + FLOOR_SLACK
-    above = lambda d: length_step(amplitude_nm, d, params=params, floor_reading=floor_reading)[0]["T1"] > floor  # noqa: E731
+    above = lambda d: length_step(amplitude_nm, d, temperature_C=temperature_C, params=params, model=model,  # noqa: E731
+                                  floor_reading=floor_reading)[0]["T1"] > floor
     if amplitude_nm >= 0 or above(duration_ms):
         return float(duration_ms)
     lo, hi = duration_ms, duration_ms

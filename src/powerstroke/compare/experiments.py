@@ -202,7 +202,8 @@ def length_steps(model, params) -> Outcome:
         t2_zero = _crossing(a_r, [t for _, _, t in releases], T2_ABOUT_ZERO, lambda a: step(a)["T2"])
         o.metrics.append(Metric(f"release where T2 falls to {T2_ABOUT_ZERO:g} T0", t2_zero, value, "nm", source,
                                 "" if math.isfinite(t2_zero) else f"T2 stays above {T2_ABOUT_ZERO:g} T0 up to the "
-                                f"ladder's largest release ({-min(LADDER_NM):g} nm)"))
+                                f"largest release the model describes ({-min(described, default=0.0):g} nm)"
+                                f"{beyond}"))
     value, tol, source = fhs_feature("t1_chord_ratio", STEP_MS)
     o.metrics.append(Metric("T1 chord slope, +1 nm over -1 nm", (by[1.0][0] - 1.0) / (1.0 - by[-1.0][0]), value, "",
                             source))

@@ -21,7 +21,7 @@ def plot_force_velocity(s: SteadyState, path: str | Path) -> None:
     ax_t, ax_e = fig.subplots(2, 1, sharex=True)
     ax_t.plot(u, s.tension / p.T0, "k-", label="powerstroke, Eq. 3.3")
     short = np.linspace(0, 1, 50)
-    ax_t.plot(-short, hill_tension(short), "o", ms=3, color="tab:blue", label="Hill (1938), a/T0 = 0.18")
+    ax_t.plot(-short, hill_tension(short), "o", ms=3, color="tab:blue", label="Hill's hyperbola, a/T0 = 0.18 (the thesis's)")
     ax_t.set_ylabel("tension / T0")
     ax_t.axhline(0, color="0.8", lw=0.5)
     ax_t.legend(frameon=False)

@@ -25,6 +25,8 @@ def experiment(name: str):
     return import_module(f"{__name__}.{EXPERIMENTS[name]}")
 
 
-def run(name: str, model="thesis", params=None, **options):
-    """Run experiment ``name`` on ``model``: an Outcome (common.Outcome)."""
-    return experiment(name).run(model, params, **options)
+def run(name: str, model=None, params=None, **options):
+    """Run experiment ``name`` on ``model`` (default: the experiment's DEFAULT_MODEL, else the thesis's, as the
+    CLI chooses): an Outcome (common.Outcome)."""
+    module = experiment(name)
+    return module.run(model or getattr(module, "DEFAULT_MODEL", "thesis"), params, **options)

@@ -164,7 +164,7 @@ def protocol_from_dict(data: dict, origin: str = "<protocol>", base_dir: Path | 
     if not isinstance(name, str):
         r.fail("protocol.name", "must be a string")
     floor_reading = head.get("floor_reading", "slack")
-    if floor_reading not in FLOOR_READINGS:
+    if not isinstance(floor_reading, str) or floor_reading not in FLOOR_READINGS:
         r.fail("protocol.floor_reading",
                f"expected one of {', '.join(map(repr, FLOOR_READINGS))}, got {floor_reading!r}")
     key_of = {name: key for key, (name, _) in keys.items()}

@@ -393,7 +393,8 @@ FLOOR_READINGS = {
              "floor, it shortens at the speed that holds the floor (never lengthens: a fibre that cannot bear the "
              "floor stays where it is) and takes up its slack when the command comes back to it (Sec. 5.2)",
     "follow": "the fibre follows its command throughout; the reported tension is max(tension, floor), and x_bar "
-              "may go below 0 (elastic elements in compression, the third term of Eq. 5.9)",
+              "may go below 0 (elastic elements in compression; Eq. 5.9's third term for them stays inert there, "
+              "theta' being 0 below x_bar = 0)",
 }
 
 

@@ -18,7 +18,7 @@ from string import Template
 
 from ..validation import SECTIONS
 from ..validation.check import KINDS, REPRODUCING
-from .checktable import STATUS, counted, tally
+from .checktable import NOT_COUNTED, STATUS, counted, tally
 
 
 class Html(str):
@@ -145,7 +145,7 @@ def _counts(rows: list[dict]) -> Html:
     names = list(rows[0]["sets"]) if rows else []
     lines = []
     for name in names:
-        r, n = tally(rows, name, REPRODUCING), tally(rows, name, ("identity", "fitted"))
+        r, n = tally(rows, name, REPRODUCING), tally(rows, name, NOT_COUNTED)
         lines.append(fill(COUNT, name=name, **r, **{f"n_{k}": v for k, v in n.items()}))
     return fill("<ul>$lines</ul>", lines=join(lines))
 

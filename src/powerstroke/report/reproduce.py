@@ -18,7 +18,6 @@ from ..figures.data import FigureData, draw, write_csv
 from ..output import Outputs
 from ..parameters import PARAMETER_SETS, REIDENTIFIED, REIDENTIFIED_AGAINST, THESIS, ParameterSet
 from ..validation import ALL_CHECKS, CheckResult, run_checks
-from ..validation.check import KINDS
 from .checktable import check_rows, summary_lines, write_checks_csv
 from .html import fit_section, reidentified_section, write_report
 

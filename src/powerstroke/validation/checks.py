@@ -460,7 +460,8 @@ STEADY_CHECKS: tuple[Check, ...] = (
               "A41 is defined by zero tension at 1.05 V_m: x_bar of Eq. 4.23 is exactly zero at theta_dot = A41",
               kind="identity", where="line 1006"),
         Check("max |T/T0 - Hill 1938| over shortening", ABOUT, _hill_tension_error, 0, "max",
-              "Hill 1938, a/T0 = b/V_m = 0.18", "'close agreement' read as within 10 % of T0 (the model's validation, "
+              "Hill's hyperbola with a/T0 = b/V_m = 0.18, the thesis's calibration (line 1058)",
+              "'close agreement' read as within 10 % of T0 (the model's validation, "
               "Sec. 4.5.2); Hill's two-digit constants fix his curve to 0.006 T0", kind="data", where="line 1058"),
         Check("force-velocity slope, slow stretch over slow shortening >=", 1 + ABOUT, _stretch_slope_ratio, 0, "min",
               "Katz 1939; Granzier et al. 1989", "'a very high resistance to stretch', force 'rises steeply for slow "

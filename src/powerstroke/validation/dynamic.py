@@ -9,7 +9,8 @@ Tolerances are read from the words by the rules of validation/check.py, the same
 (docs/thesis-decoding.md, "Chapter 5 claims, checked one by one"): a bare printed number is good
 to half a unit of its last significant digit (an integer's trailing zeros are not significant:
 "a 200 ms rise time" is 150-250 ms); "about", "approximately", "near" and "nearly" mean within
-ABOUT = 10 %; "much less" a change of more than ABOUT; a number the thesis computed from other
+ABOUT = 10 %, or half a unit of the number's last digit where that is wider (check.about); "much less" a
+change of more than ABOUT; a number the thesis computed from other
 printed numbers carries their precision; a qualitative claim is a sign or an ordering over the
 conditions the thesis names.
 """
@@ -35,7 +36,8 @@ from .check import ABOUT, Check, about, half_unit, on_figure
 FHS = "Ford, Huxley & Simmons 1977"
 SMALL_STEPS_NM = (-2.0, -1.0, 1.0, 2.0)
 SMALL_STRETCHES_NM = (1.0, 2.0)  #: the stretches of SMALL_STEPS_NM (line 639 speaks of stretches only)
-RELEASES_NM = (-1.0, -2.0, -3.0, -4.0)  #: the small releases whose phase 2 is checked: every release of 1-4 nm
+RELEASES_NM = (-2.0, -3.0, -4.0)  #: the releases whose phase 2 the re-identification was fitted to (section 11)
+SMALLEST_RELEASE_NM = -1.0  #: the small release beyond them: every release of 1-4 nm is checked
 LADDER_NM = tuple(float(a) for a in np.arange(-14.0, 4.01, 0.5) if a != 0.0)  #: FHS 1977 Fig. 13's range
 
 FIG_5_9_LOADS = (1.3, 1.2, 1.1, 0.4, 0.3, 0.2, 0.1)
@@ -386,7 +388,7 @@ def _inertial_torque(p):
     return PRINTED_INERTIA * _angular_acceleration(p)
 
 
-T1_ZERO = "'about 4 nm' (FHS abstract): within 10 %"
+T1_ZERO = "'about 4 nm' (FHS abstract): +/-0.5 nm, half a unit of '4' (validation.check.about)"
 T1_ZERO_6 = ("line 1200 prints a bare '6 nm' (an amplitude of 6 nm in 0.2 ms brings the tension to zero): half a "
              "unit, 5.5-6.5 nm. The fit of phi weighs this feature by the data file's 1 nm")
 T1_ZERO_6_FAILS = ("6.55 nm, 0.05 nm beyond: phi's re-identification is a compromise between twelve features "
@@ -450,8 +452,10 @@ SIZE_5_9 = ("the swing falls for the largest releases: 0.172, 0.145, 0.103, 0.10
 SPEED_5_9 = ("at 1.2 T0 a 3 ms ramp swings 0.047 T0 and the 4.5 ms ramp 0.069 (-0.023), at 1.1 T0 0.045 against "
              "0.047; the releases of 0.4 T0 and more are lost (stretched past yield) as steps and 3 ms ramps, "
              "which holds")
-LENGTH_5_7_RAMPS = ("with Fig. 5.7's ramp conditions (mass 0.01 T0, viscosity 0.016) the 50 mm fibre slides "
-                    "faster: peak 43.9 against 6.3 nm/ms at 0.4 T0, 1.60 against 1.47 at 1.4 T0 (+37.7). The mass "
+LENGTH_5_7_RAMPS = ("inf: under Fig. 5.9's conditions the 50 mm fibre is lost (stretched past its yield) after the "
+                    "0.4 and 0.3 T0 load ramps that the 10 mm fibre holds; with Fig. 5.7's ramp conditions (mass "
+                    "0.01 T0, viscosity 0.016) the 50 mm fibre slides faster: peak 43.9 against 6.3 nm/ms at 0.4 T0, "
+                    "1.60 against 1.47 at 1.4 T0. The mass "
                     "per half-sarcomere grows with the number in series while the viscosity does not, so the "
                     "longer fibre is the less damped; with a heavy mass (Fig. 5.7's steps) it is the slower")
 SC1_EDMAN = ("Sc1 = 1.65 is a Q10 of 2.02; Edman's Q10 of V0, 2.67 +/- 0.07, gives 2.01 +/- 0.04 over 1-8.1 C. The "
@@ -584,12 +588,17 @@ DYNAMIC_CHECKS: tuple[Check, ...] = (
     ),
     # --- Fig. 5.2: time courses of 0.2 ms steps ---
     *on_figure("5.2",
-        Check("phase 2 after 1-4 nm releases [ms] >=", PHASE2[0], _extreme("min", "phase2_duration", RELEASES_NM), 0,
-              "min", FHS_DATA, "FHS abstract: phase 2 lasts 2-5 ms; every small release, 1-4 nm" + FITTED_PHI,
-              kind="data", refit_feature=True, known_failure=PHASE2_SHORT, where="ford1977_features.csv phase2_min"),
-        Check("phase 2 after 1-4 nm releases [ms] <=", PHASE2[1], _extreme("max", "phase2_duration", RELEASES_NM), 0,
-              "max", FHS_DATA, "FHS abstract: phase 2 lasts 2-5 ms; every small release, 1-4 nm" + FITTED_PHI,
-              kind="data", refit_feature=True, where="ford1977_features.csv phase2_max"),
+        Check("phase 2 after 2-4 nm releases [ms] >=", PHASE2[0], _extreme("min", "phase2_duration", RELEASES_NM), 0,
+              "min", FHS_DATA, "FHS abstract: phase 2 lasts 2-5 ms" + FITTED_PHI, kind="data", refit_feature=True,
+              where="ford1977_features.csv phase2_min"),
+        Check("phase 2 after 2-4 nm releases [ms] <=", PHASE2[1], _extreme("max", "phase2_duration", RELEASES_NM), 0,
+              "max", FHS_DATA, "FHS abstract: phase 2 lasts 2-5 ms" + FITTED_PHI, kind="data", refit_feature=True,
+              where="ford1977_features.csv phase2_max"),
+        Check("phase 2 after a 1 nm release, within 2-5 ms [ms]", 0.5 * (PHASE2[0] + PHASE2[1]),
+              _step(SMALLEST_RELEASE_NM, key="phase2_duration"), 0.5 * (PHASE2[1] - PHASE2[0]), "abs", FHS_DATA,
+              "FHS abstract: phase 2 lasts 2-5 ms, for every small step; 1 nm is not a feature of the "
+              "re-identification, so this row counts under both sets", kind="data", known_failure=PHASE2_SHORT,
+              where="ford1977_features.csv phase2_min, phase2_max"),
         Check("phase 2 after a 2 nm stretch [ms] >=", PHASE2[0], _step(2.0, key="phase2_duration"), 0, "min", FHS_DATA,
               STRETCH_RECOVERY + FITTED_PHI, kind="data", refit_feature=True, where="ford1977_features.csv phase2_min"),
         Check("phase 2 after a 2 nm stretch [ms] <=", PHASE2[1], _step(2.0, key="phase2_duration"), 0, "max", FHS_DATA,

@@ -4,9 +4,10 @@ Sec. 5.2 says only "we used a fixed tension of one percent of the isometric tens
 muscle from going slack during shortening ramps" (seed line 1242). Two readings of the length control
 follow from it (protocols.schema.FLOOR_READINGS): "slack", the fibre goes slack at the floor and
 shortens isotonically there until it has caught up with its command; "follow", the fibre follows its
-command, only the reported tension is floored, and x_bar may go below 0. Where x_bar goes below 0,
-the third term of Eq. 5.9 (A85, A86: "cross-bridges whose elastic elements are in negative extension
-during rapid shortening", line 1240) acts, and its exponent's unit is a reading; so is A87, whose
+command, only the reported tension is floored, and x_bar may go below 0. Only there could the third
+term of Eq. 5.9 (A85, A86: "cross-bridges whose elastic elements are in negative extension during rapid
+shortening", line 1240) act, and its exponent's unit is a reading (it stays inert: theta' = 0 below
+x_bar = 0, tests/test_floor_readings.py); so is A87, whose
 printed 1e-12 s^2/m^2 makes Eq. 5.9's first term vanish (docs/chapter5-prototype-findings.md).
 
 READINGS are those combinations; CLAIMS is the fixed list, each claim with its seed line; ``checks``
@@ -44,7 +45,7 @@ READINGS = {
     "slack": Reading("slack", what="adopted: slack at the floor, isotonic there until the command catches up; "
                                    "x_bar held at 0 (Sec. 5.1.2 ignores negative extension)"),
     "follow": Reading("follow", what="the fibre follows its command; the reported tension is floored; x_bar may go "
-                                     "below 0, where A85's term acts with theta_dot in rad/s in its exponent"),
+                                     "below 0, where A85's term (theta_dot in rad/s in its exponent) stays inert"),
     "follow, A86 in rad/ms": Reading("follow", {"A86": A86_RAD_PER_MS},
                                      "as follow, theta_dot in rad/ms in A85's exponent (the term stays inert)"),
     "slack, A87 printed": Reading("slack", {"A87": A87_PRINTED},
@@ -58,6 +59,8 @@ def _tetanus_climb(p, floor_reading):
     """The climb of x_bar after activation from rest: at fixed length, so no reading of the floor reaches it."""
     return d._tetanus_x_bar_time(p)
 
+
+ONE_TO_FOUR_NM = (d.SMALLEST_RELEASE_NM, *d.RELEASES_NM)  #: every small release, 1-4 nm
 
 #: (name, where, compute(p, floor_reading), expected, tolerance, compare, reason): the fixed list
 CLAIMS = (
@@ -77,10 +80,10 @@ CLAIMS = (
     ("x_bar climbs from 0 to x_bar_0 after activation [ms]", "line 1278", _tetanus_climb, 3.0, about("3") * 3.0,
      "abs", "'about 3 ms': +/-0.5"),
     ("phase 2 after 1-4 nm releases in 0.2 ms [ms] >=", "FHS abstract", d._extreme("min", "phase2_duration",
-                                                                                   d.RELEASES_NM),
+                                                                                   ONE_TO_FOUR_NM),
      d.PHASE2[0], 0, "min", "2-5 ms"),
     ("phase 2 after 1-4 nm releases in 0.2 ms [ms] <=", "FHS abstract", d._extreme("max", "phase2_duration",
-                                                                                   d.RELEASES_NM),
+                                                                                   ONE_TO_FOUR_NM),
      d.PHASE2[1], 0, "max", "2-5 ms"),
     ("Fig. 5.6, releases lengthened to stay above the floor: steps after which x_bar does not return <=",
      "line 1304", d._unreturned_fast_steps, 0.0, 0, "max", "T2 is plotted for every step from +3 to -5 nm"),

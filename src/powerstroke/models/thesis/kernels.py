@@ -139,12 +139,19 @@ def on_event(which, t, y, spec, c, mode, counts):
     return 0
 
 
+#: [nm/ms] a shortening command slower than this is a hold to the slack rule: over the longest protocol (1e7 ms)
+#: it moves the motor by 1e-5 nm, while the slack it would start grows from exactly 0 at that speed, so that a
+#: fibre overtaking it within the first step leaves the take-up event no crossing from above to find (found by
+#: the length-control property test: a ramp at -2.2e-311 um/s)
+STILL = 1e-12
+
+
 @njit
-def _starts_slack(spec, mode, g):
+def _starts_slack(t, spec, mode, g):
     """Under length control, is the fibre slack from this instant on? It is when a shortening command
     begins (a ramp or trace piece, or a restart) with the tension it would give already at or below the
-    floor: no downward crossing of the floor is left to detect."""
-    return spec[KIND] != KIND_LOAD and mode[SLACK] == 0 and g[1] <= 0.0
+    floor: no downward crossing of the floor is left to detect. A command slower than STILL is a hold."""
+    return spec[KIND] != KIND_LOAD and mode[SLACK] == 0 and g[1] <= 0.0 and command(t, spec) < -STILL
 
 
 @njit
@@ -165,7 +172,7 @@ def lifecycle(rhs, events):
         floor, and the runaway test of an overloaded fibre. Returns (status, evaluations)."""
         nfev = 0
         events(t, y, aux0, spec, c, mode, g)
-        if _starts_slack(spec, mode, g):
+        if _starts_slack(t, spec, mode, g):
             mode[SLACK] = 1
             y[SLACK_LENGTH] = 0.0
             counts[0] += 1
