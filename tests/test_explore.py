@@ -276,7 +276,7 @@ def test_steady_relations_carry_their_reference_data(server):
         answer = job(server, kind="steady", relation=relation, overlays=["hill"])["result"]
         labels[relation] = " | ".join(s["label"] for s in answer["series"])
         assert any(s["model"] == "thesis" for s in answer["series"]), relation
-    assert "Hill 1938" in labels["force-velocity"] and "Hill 1964" in labels["energy-velocity"]
+    assert "Hill's hyperbola" in labels["force-velocity"] and "Hill 1964" in labels["energy-velocity"]
     assert "Gordon et al. 1966" in labels["force-length"] and "Cooke & Bialek" in labels["force-atp"]
     assert "hill: Isometric force-length" in labels["force-length"]
     pca = job(server, kind="steady", relation="force-pca", overlays=["hill"])["result"]

@@ -210,7 +210,7 @@ def test_a_bad_parameter_shows_the_cli_message_of_set(page, capsys):
 def test_steady_relations_with_their_reference_data_and_overlaid_models(page):
     _after(page, lambda: _css(page, '#tabs button[data-view="steady"]').click())
     _after(page, lambda: _css(page, "#overlay-hill").click())
-    references = {"force-velocity": "Hill 1938", "energy-velocity": "Hill 1964", "force-length": "Gordon et al. 1966",
+    references = {"force-velocity": "Hill's hyperbola", "energy-velocity": "Hill 1964", "force-length": "Gordon et al. 1966",
                   "force-pca": "", "force-atp": "Cooke & Bialek"}
     for relation, reference in references.items():
         _after(page, lambda: _css(page, f'#relations button[data-relation="{relation}"]').click())
