@@ -18,6 +18,8 @@ from ..figures.data import FigureData, draw, write_csv
 from ..output import Outputs
 from ..parameters import PARAMETER_SETS, REIDENTIFIED, REIDENTIFIED_AGAINST, THESIS, ParameterSet
 from ..validation import ALL_CHECKS, CheckResult, run_checks
+from ..validation.series import SECTION as _SERIES_SECTION
+from ..validation.twitch import SECTION as _TWITCH_SECTION
 from .checktable import check_rows, summary_lines, write_checks_csv
 from .html import fit_section, reidentified_section, write_report
 
@@ -69,19 +71,24 @@ def reproduce(out_dir: Path, params: ParameterSet | None = None, figures=None, p
     built = []
     sets = PARAMETER_SETS if params is None else {params.name or "custom": params}
     params = THESIS if params is None else params
-    for i, number in enumerate(numbers):
-        if progress:
-            progress(f"Fig. {number}", i, len(numbers))
-        fig = FIGURES[number](params)
-        fig.check_finite()
-        built.append(fig)
-    if progress:
-        progress("checks", len(numbers), len(numbers))
     checks = [c for c in ALL_CHECKS if c.figure in numbers or (c.figure == "" and figures is None)]
-    if child is not None:
-        child.wait()  # its engines are on disk now (or it failed: they compile here, as without it)
-    results = _run_checks_on_sets(sets, checks)
-    fits = _refits(params, progress) if figures is None else []
+    with _LaterSets(sets, checks) as later:
+        for i, number in enumerate(numbers):
+            if progress:
+                progress(f"Fig. {number}", i, len(numbers))
+            fig = FIGURES[number](params)
+            fig.check_finite()
+            built.append(fig)
+            if number.startswith("5."):
+                later.start()  # the thesis's engine is compiled (or loaded) here now: the fork inherits it
+        if progress:
+            progress("checks", len(numbers), len(numbers))
+        if child is not None:
+            child.wait()  # its engines are on disk now (or it failed: they compile here, as without it)
+        first = next(iter(sets))
+        results = {first: tuple(run_checks(sets[first], checks))}
+        fits = _refits(params, progress) if figures is None else []
+        results.update(later.results())
     meta = {
         "powerstroke": _version(),
         "checks evaluated with": ", ".join(sets),
@@ -112,8 +119,9 @@ def reproduce(out_dir: Path, params: ParameterSet | None = None, figures=None, p
     return Reproduction(tuple(built), results, tuple(rows), tuple(written), time.perf_counter() - start)
 
 
-#: the models of the checks beyond the thesis (validation/twitch.py, validation/series.py)
+#: the models of the checks beyond the thesis (validation/twitch.py, validation/series.py), and those checks' sections
 BEYOND_MODELS = ("thesis_twitch", "thesis_series")
+BEYOND_MODEL_SECTIONS = (_TWITCH_SECTION, _SERIES_SECTION)
 _WARM = ("import sys; from powerstroke.protocols.schema import Hold, Protocol; from powerstroke.simulation import "
          "simulate\nfor name in sys.argv[1:]: simulate(Protocol(steps=(Hold(0.1),)), model=name)")
 
@@ -135,25 +143,53 @@ def _prepare_engines(models):
                             stderr=subprocess.DEVNULL)
 
 
-def _run_checks_on_sets(sets: dict, checks: list) -> dict:
-    """run_checks of ``checks`` under each set: the sets after the first in forked children, side by side with the
-    first here on a machine with more than one core (the two sets' checks take about 5 s each, warm), else one
-    after another. A child returns only the values; the results are built here from the same checks."""
-    import multiprocessing
-    from concurrent.futures import ProcessPoolExecutor
+class _LaterSets:
+    """run_checks of ``checks`` under every set after the first. On a machine with more than one core, the checks
+    that need only the thesis's engine run in a forked child, ``start``ed once that engine is compiled, side by
+    side with this process's figures, checks and fits (each set's checks take about 5 s warm); the checks of the
+    models beyond the thesis (twitch, series), whose engines another child may still be compiling, run here.
+    One core, or no fork: all here, one after another. A child returns only values; the results are built here."""
 
-    from .._machine import cores
+    def __init__(self, sets: dict, checks: list):
+        import multiprocessing
 
-    names = list(sets)
-    if len(names) < 2 or cores() < 2 or "fork" not in multiprocessing.get_all_start_methods():
-        return {name: tuple(run_checks(sets[name], checks)) for name in names}
-    with ProcessPoolExecutor(max_workers=len(names) - 1, mp_context=multiprocessing.get_context("fork")) as pool:
-        later = {name: pool.submit(_check_values, sets[name], tuple(ALL_CHECKS.index(c) for c in checks))
-                 for name in names[1:]}
-        results = {names[0]: tuple(run_checks(sets[names[0]], checks))}
-        for name, future in later.items():
-            results[name] = tuple(CheckResult(c, v, sets[name]) for c, v in zip(checks, future.result()))
-    return {name: results[name] for name in names}
+        from .._machine import cores
+
+        self.sets, self.checks = {k: v for i, (k, v) in enumerate(sets.items()) if i}, checks
+        self.early = [c for c in checks if c.section not in BEYOND_MODEL_SECTIONS]
+        forks = cores() > 1 and "fork" in multiprocessing.get_all_start_methods()
+        self.pool = self._pool(multiprocessing) if forks and self.sets and self.early else None
+        self.futures = {}
+
+    @staticmethod
+    def _pool(multiprocessing):
+        from concurrent.futures import ProcessPoolExecutor
+
+        return ProcessPoolExecutor(max_workers=1, mp_context=multiprocessing.get_context("fork"))
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        if self.pool is not None:
+            self.pool.shutdown(wait=True, cancel_futures=True)
+        return False
+
+    def start(self) -> None:
+        if self.pool is not None and not self.futures:
+            indices = tuple(ALL_CHECKS.index(c) for c in self.early)
+            self.futures = {name: self.pool.submit(_check_values, p, indices) for name, p in self.sets.items()}
+
+    def results(self) -> dict:
+        out = {}
+        for name, p in self.sets.items():
+            if name not in self.futures:
+                out[name] = tuple(run_checks(p, self.checks))
+                continue
+            early = dict(zip(map(id, self.early), self.futures[name].result()))
+            rest = {id(r.check): r for r in run_checks(p, [c for c in self.checks if id(c) not in early])}
+            out[name] = tuple(CheckResult(c, early[id(c)], p) if id(c) in early else rest[id(c)] for c in self.checks)
+        return out
 
 
 def _check_values(params: ParameterSet, indices: tuple[int, ...]) -> list[float]:
