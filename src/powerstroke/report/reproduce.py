@@ -18,8 +18,6 @@ from ..figures.data import FigureData, draw, write_csv
 from ..output import Outputs
 from ..parameters import PARAMETER_SETS, REIDENTIFIED, REIDENTIFIED_AGAINST, THESIS, ParameterSet
 from ..validation import ALL_CHECKS, CheckResult, run_checks
-from ..validation.series import SECTION as _SERIES_SECTION
-from ..validation.twitch import SECTION as _TWITCH_SECTION
 from .checktable import check_rows, summary_lines, write_checks_csv
 from .html import fit_section, reidentified_section, write_report
 
@@ -72,23 +70,20 @@ def reproduce(out_dir: Path, params: ParameterSet | None = None, figures=None, p
     sets = PARAMETER_SETS if params is None else {params.name or "custom": params}
     params = THESIS if params is None else params
     checks = [c for c in ALL_CHECKS if c.figure in numbers or (c.figure == "" and figures is None)]
-    with _LaterSets(sets, checks) as later:
-        for i, number in enumerate(numbers):
-            if progress:
-                progress(f"Fig. {number}", i, len(numbers))
-            fig = FIGURES[number](params)
-            fig.check_finite()
-            built.append(fig)
-            if number.startswith("5."):
-                later.start()  # the thesis's engine is compiled (or loaded) here now: the fork inherits it
+    for i, number in enumerate(numbers):
         if progress:
-            progress("checks", len(numbers), len(numbers))
-        if child is not None:
-            child.wait()  # its engines are on disk now (or it failed: they compile here, as without it)
-        first = next(iter(sets))
-        results = {first: tuple(run_checks(sets[first], checks))}
-        fits = _refits(params, progress) if figures is None else []
-        results.update(later.results())
+            progress(f"Fig. {number}", i, len(numbers))
+        fig = FIGURES[number](params)
+        fig.check_finite()
+        built.append(fig)
+    if progress:
+        progress("checks", len(numbers), len(numbers))
+    if child is not None:
+        child.wait()  # its engines are on disk now (or it failed: they compile here, as without it)
+    # every check under each set, one after another: running the second set in a forked child measured no faster
+    # (benchmarks/README.md, session 13)
+    results = {name: tuple(run_checks(p, checks)) for name, p in sets.items()}
+    fits = _refits(params, progress) if figures is None else []
     meta = {
         "powerstroke": _version(),
         "checks evaluated with": ", ".join(sets),
@@ -119,9 +114,8 @@ def reproduce(out_dir: Path, params: ParameterSet | None = None, figures=None, p
     return Reproduction(tuple(built), results, tuple(rows), tuple(written), time.perf_counter() - start)
 
 
-#: the models of the checks beyond the thesis (validation/twitch.py, validation/series.py), and those checks' sections
+#: the models of the checks beyond the thesis (validation/twitch.py, validation/series.py)
 BEYOND_MODELS = ("thesis_twitch", "thesis_series")
-BEYOND_MODEL_SECTIONS = (_TWITCH_SECTION, _SERIES_SECTION)
 _WARM = ("import sys; from powerstroke.protocols.schema import Hold, Protocol; from powerstroke.simulation import "
          "simulate\nfor name in sys.argv[1:]: simulate(Protocol(steps=(Hold(0.1),)), model=name)")
 
@@ -141,60 +135,6 @@ def _prepare_engines(models):
         return None
     return subprocess.Popen([sys.executable, "-c", _WARM, *models], stdout=subprocess.DEVNULL,
                             stderr=subprocess.DEVNULL)
-
-
-class _LaterSets:
-    """run_checks of ``checks`` under every set after the first. On a machine with more than one core, the checks
-    that need only the thesis's engine run in a forked child, ``start``ed once that engine is compiled, side by
-    side with this process's figures, checks and fits (each set's checks take about 5 s warm); the checks of the
-    models beyond the thesis (twitch, series), whose engines another child may still be compiling, run here.
-    One core, or no fork: all here, one after another. A child returns only values; the results are built here."""
-
-    def __init__(self, sets: dict, checks: list):
-        import multiprocessing
-
-        from .._machine import cores
-
-        self.sets, self.checks = {k: v for i, (k, v) in enumerate(sets.items()) if i}, checks
-        self.early = [c for c in checks if c.section not in BEYOND_MODEL_SECTIONS]
-        forks = cores() > 1 and "fork" in multiprocessing.get_all_start_methods()
-        self.pool = self._pool(multiprocessing) if forks and self.sets and self.early else None
-        self.futures = {}
-
-    @staticmethod
-    def _pool(multiprocessing):
-        from concurrent.futures import ProcessPoolExecutor
-
-        return ProcessPoolExecutor(max_workers=1, mp_context=multiprocessing.get_context("fork"))
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        if self.pool is not None:
-            self.pool.shutdown(wait=True, cancel_futures=True)
-        return False
-
-    def start(self) -> None:
-        if self.pool is not None and not self.futures:
-            indices = tuple(ALL_CHECKS.index(c) for c in self.early)
-            self.futures = {name: self.pool.submit(_check_values, p, indices) for name, p in self.sets.items()}
-
-    def results(self) -> dict:
-        out = {}
-        for name, p in self.sets.items():
-            if name not in self.futures:
-                out[name] = tuple(run_checks(p, self.checks))
-                continue
-            early = dict(zip(map(id, self.early), self.futures[name].result()))
-            rest = {id(r.check): r for r in run_checks(p, [c for c in self.checks if id(c) not in early])}
-            out[name] = tuple(CheckResult(c, early[id(c)], p) if id(c) in early else rest[id(c)] for c in self.checks)
-        return out
-
-
-def _check_values(params: ParameterSet, indices: tuple[int, ...]) -> list[float]:
-    """In a forked child: the values of ALL_CHECKS[i] for each index under ``params`` (floats pickle; checks do not)."""
-    return [r.value for r in run_checks(params, [ALL_CHECKS[i] for i in indices])]
 
 
 def _refits(params: ParameterSet, progress=None):
