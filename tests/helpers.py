@@ -45,6 +45,36 @@ def assert_check_passes(check, params):
     )
 
 
+def commanded_ends(protocol, r):
+    """(step, index of each length command's last sample, commanded length, the longest commanded since the fibre
+    was taut), worked out from the protocol alone; a load clamp restarts the count where it left the fibre, and an
+    Activate keeps the length (activation at fixed length from where the fibre is)."""
+    import numpy as np
+    from powerstroke.protocols.schema import LengthStep, LengthTrace, LoadClamp, Ramp
+
+    slack = r.observables.get("slack", np.zeros(r.t.size, dtype=bool))  # the series model never goes slack
+    t, target, highest, out = 0.0, 0.0, 0.0, []
+    for step in protocol.steps:
+        t += step.duration + (step.recovery if isinstance(step, LengthStep) else 0.0)
+        i = int(np.searchsorted(r.t, t + 1e-9)) - 1  # the step's last sample
+        start = target
+        if isinstance(step, Ramp):
+            target += step.velocity * step.duration
+        elif isinstance(step, LengthStep):
+            target += step.amplitude
+        elif isinstance(step, LengthTrace):
+            highest = max(highest, start + max(step.length))
+            target += step.length[-1]
+        elif isinstance(step, LoadClamp):
+            target = highest = float(r.length[i])  # no commanded length: the next starts where the load left it
+            continue
+        highest = max(highest, start, target)
+        out.append((step, i, target, highest))
+        if not slack[i]:
+            highest = target
+    return out
+
+
 TIME_SLACK_MS = 1e-5  #: the engines may place a fast transient up to 10 ns apart (see tension_gap)
 
 

@@ -45,6 +45,8 @@ from powerstroke.protocols.schema import (Activate, Hold, LengthStep, LengthTrac
                                           specs, trace_problem)
 from powerstroke.simulation import simulate
 
+from helpers import commanded_ends
+
 FLOOR_TOL = 1e-6  #: [T0] as in test_length_control.py: the floor event is bisected to 1e-12 ms
 TALLY = collections.Counter()  #: outcomes, printed by the slow test
 
@@ -232,31 +234,6 @@ def model_protocols(draw):
         reject()
 
 
-def _commanded_ends(protocol, r):
-    """(index of each length command's last sample, commanded length, the longest commanded since taut) from the
-    protocol alone; a load clamp restarts the count where it left the fibre."""
-    t, target, highest, out = 0.0, 0.0, 0.0, []
-    for step in protocol.steps:
-        t += step.duration + (step.recovery if isinstance(step, LengthStep) else 0.0)
-        i = int(np.searchsorted(r.t, t + 1e-9)) - 1
-        start = target
-        if isinstance(step, Ramp):
-            target += step.velocity * step.duration
-        elif isinstance(step, LengthStep):
-            target += step.amplitude
-        elif isinstance(step, LengthTrace):
-            highest = max(highest, start + max(step.length))
-            target += step.length[-1]
-        elif isinstance(step, LoadClamp):
-            target = highest = float(r.length[i])
-            continue
-        highest = max(highest, start, target)
-        out.append((i, target, highest))
-        if not r.observables.get("slack", np.zeros(r.t.size, dtype=bool))[i]:
-            highest = target
-    return out
-
-
 def check_model_protocol(name, protocol) -> None:
     from powerstroke.models import get_model
     from powerstroke.models.base import ModelCannot, filament_overlap_um
@@ -282,7 +259,7 @@ def check_model_protocol(name, protocol) -> None:
     tension = r.tension / r.T0
     assert np.all((tension >= d.tension_T0[0]) & (tension <= d.tension_T0[1])), (name, tension.min(), tension.max())
     slack = r.observables.get("slack", np.zeros(r.t.size, dtype=bool))
-    for i, target, highest in _commanded_ends(protocol, r):
+    for _, i, target, highest in commanded_ends(protocol, r):
         assert r.commanded_length[i] == pytest.approx(target, abs=END_TOL_NM), (name, r.t[i])
         if slack[i]:
             assert target - END_TOL_NM <= r.length[i] <= highest + END_TOL_NM, (name, r.length[i], target, highest)

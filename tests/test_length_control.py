@@ -25,7 +25,7 @@ from powerstroke.protocols.limits import length_step_problem
 from powerstroke.protocols.schema import Activate, Hold, LengthStep, LengthTrace, LoadClamp, Protocol, Ramp
 from powerstroke.simulation import simulate
 
-from helpers import tension_gap
+from helpers import commanded_ends, tension_gap
 
 EXAMPLES = Path(__file__).parent.parent / "examples" / "protocols"
 LENGTH_TOL_NM = 0.01  #: the issue's bound; the engines reach 1e-8 nm, this leaves room for traces' rounding
@@ -43,23 +43,7 @@ def assert_length_control_holds(protocol: Protocol, r=None):
     r = r or simulate(protocol, model="thesis_twitch" if protocol.activation is not None else None)
     slack = r.observables.get("slack", np.zeros(r.t.size, dtype=bool))  # the series model never goes slack
     follow = protocol.floor_reading == "follow"
-    t, target, highest = 0.0, 0.0, 0.0  # highest: the longest the command has asked for since the fibre was taut
-    for step in protocol.steps:
-        t += step.duration + (step.recovery if isinstance(step, LengthStep) else 0.0)
-        i = np.searchsorted(r.t, t + 1e-9) - 1  # the step's last sample
-        start = target
-        if isinstance(step, Ramp):
-            target += step.velocity * step.duration
-        elif isinstance(step, LengthStep):
-            target += step.amplitude
-        elif isinstance(step, LengthTrace):
-            highest = max(highest, start + max(step.length))
-            target += step.length[-1]
-        elif isinstance(step, LoadClamp):
-            target = highest = r.length[i]  # no commanded length: the next command starts where the load left it
-            continue
-        # (an Activate keeps the length: activation at fixed length from where the fibre is)
-        highest = max(highest, start, target)
+    for step, i, target, highest in commanded_ends(protocol, r):  # from the protocol alone (tests/helpers.py)
         assert r.commanded_length[i] == pytest.approx(target, abs=LENGTH_TOL_NM), (step, r.t[i])
         if slack[i]:
             assert not follow, "a fibre that follows its command is never slack"
@@ -68,7 +52,6 @@ def assert_length_control_holds(protocol: Protocol, r=None):
             assert r.length[i] <= highest + LENGTH_TOL_NM, (step, r.length[i], highest)
         else:
             assert r.length[i] == pytest.approx(target, abs=LENGTH_TOL_NM), (step, r.t[i])
-            highest = target
     # a slack fibre never moves against a shortening command: it never lengthens while slack
     assert np.all(r.velocity[slack] <= 1e-12), float(np.max(r.velocity[slack]))
     length_control = np.ones(r.t.size, dtype=bool)
